@@ -1,0 +1,30 @@
+# The `flotilla` command line. Each cmd_*.cc registers one subcommand (see command_registry.h).
+file(GLOB FLOTILLA_COMMAND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cc)
+set(FLOTILLA_EMBEDDED_FILES
+  worlds/lake.yaml
+  worlds/river.yaml
+  models/airboat/airboat.urdf
+  models/airboat/airboat.yaml
+  models/airboat/meshes/hull.obj
+  models/airboat/meshes/fan_guard.obj
+  models/airboat_twin/airboat_twin.urdf
+  models/airboat_twin/airboat_twin.yaml)
+set(existing_embedded "")
+foreach(f ${FLOTILLA_EMBEDDED_FILES})
+  if(EXISTS ${PROJECT_SOURCE_DIR}/${f})
+    list(APPEND existing_embedded ${f})
+  endif()
+endforeach()
+flotilla_embed(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/embedded_data.cc FILES ${existing_embedded})
+add_library(flotilla_embedded STATIC ${CMAKE_CURRENT_BINARY_DIR}/embedded_data.cc)
+add_library(flotilla::embedded ALIAS flotilla_embedded)
+target_link_libraries(flotilla_embedded PUBLIC flotilla::core)
+
+add_executable(flotilla main.cc command_registry.cc ${FLOTILLA_COMMAND_SOURCES})
+target_link_libraries(flotilla PRIVATE flotilla::embedded CLI11::CLI11 nlohmann_json::nlohmann_json)
+foreach(lib spn physics world model sim)
+  if(TARGET flotilla_${lib})
+    target_link_libraries(flotilla PRIVATE flotilla::${lib})
+  endif()
+endforeach()
+flotilla_warnings(flotilla)

@@ -1,0 +1,6 @@
+# Google Benchmark binaries (never part of the test suite; timings are reported, not asserted).
+foreach(area spn physics sim)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
+    add_subdirectory(${area})
+  endif()
+endforeach()

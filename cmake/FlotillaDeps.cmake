@@ -1,0 +1,17 @@
+# Third-party dependencies, all from Debian packages (see scripts/setup.sh).
+find_package(PkgConfig REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(assimp REQUIRED)
+find_package(urdfdom REQUIRED)
+find_package(Threads REQUIRED)
+# Bullet in double precision: the analytic tests (terminal speed, draft) want it, and it costs little.
+pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
+if(FLOTILLA_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+endif()
+if(FLOTILLA_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+endif()

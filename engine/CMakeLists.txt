@@ -1,0 +1,7 @@
+# Engine libraries, one per layer (see docs/architecture.md for who may depend on whom).
+add_subdirectory(core)
+foreach(layer spn physics world model sim)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
+    add_subdirectory(${layer})
+  endif()
+endforeach()

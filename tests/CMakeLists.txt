@@ -1,0 +1,21 @@
+# Test suite: one GoogleTest binary per engine layer, mirroring the source tree.
+include(GoogleTest)
+
+# flotilla_test(name SOURCES ... DEPS ...): a GoogleTest binary registered with CTest.
+function(flotilla_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gmock GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE FLOTILLA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                             FLOTILLA_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+  flotilla_warnings(${name})
+  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
+                       PROPERTIES LABELS ${name})
+endfunction()
+
+foreach(area core spn physics world model sim apps)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
+    add_subdirectory(${area})
+  endif()
+endforeach()

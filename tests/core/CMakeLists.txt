@@ -1,0 +1,3 @@
+flotilla_test(core_tests
+  SOURCES diagnostics_test.cc rng_test.cc yaml_reader_test.cc geometry_test.cc file_io_test.cc
+  DEPS flotilla::core)

@@ -1,0 +1,41 @@
+// Diagnostics: the path:line:col format every loader's errors rely on.
+#include "engine/core/diagnostics.h"
+
+#include <gtest/gtest.h>
+
+namespace flotilla {
+namespace {
+
+TEST(Diagnostics, FormatsPathLineColumnAndHint) {
+  Diagnostic d{Severity::kError, {"worlds/lake.yaml", 12, 5}, "unknown key 'curent'", "did you mean 'current'?"};
+  EXPECT_EQ(d.format(),
+            "worlds/lake.yaml:12:5: error: unknown key 'curent'\n  hint: did you mean 'current'?");
+}
+
+TEST(Diagnostics, WarningWithoutLocation) {
+  Diagnostic d{Severity::kWarning, {"plan.yaml", 0, 0}, "no end place", ""};
+  EXPECT_EQ(d.format(), "plan.yaml: warning: no end place");
+}
+
+TEST(Diagnostics, SinkThrowsAllErrorsAtOnce) {
+  DiagnosticSink sink;
+  sink.warning({"a.yaml", 1, 1}, "w");
+  EXPECT_NO_THROW(sink.throw_if_errors());
+  sink.error({"a.yaml", 2, 3}, "first");
+  sink.error({"a.yaml", 4, 1}, "second");
+  try {
+    sink.throw_if_errors();
+    FAIL() << "expected LoadError";
+  } catch (const LoadError& e) {
+    EXPECT_EQ(e.diagnostics().size(), 3u);
+    EXPECT_STREQ(e.what(), "a.yaml:1:1: warning: w\na.yaml:2:3: error: first\na.yaml:4:1: error: second");
+  }
+}
+
+TEST(Diagnostics, ClosestMatchSuggestsNearNamesOnly) {
+  EXPECT_EQ(closest_match("curent", {"current", "wind", "boats"}), "current");
+  EXPECT_EQ(closest_match("zzzzzzzz", {"current", "wind"}), "");
+}
+
+}  // namespace
+}  // namespace flotilla
