@@ -17,7 +17,9 @@ bool on_segment(const Vec2& a, const Vec2& b, const Vec2& p) {
          std::min(a.y(), b.y()) <= p.y() && p.y() <= std::max(a.y(), b.y());
 }
 
-int sign(double v) { return (v > 0.0) - (v < 0.0); }
+int sign(double v) {
+  return (v > 0.0) - (v < 0.0);
+}
 
 }  // namespace
 
@@ -41,7 +43,8 @@ bool contains(const Polygon& poly, const Vec2& p) {
     if (distance_to_segment(p, v[j], v[i]) < 1e-12) return true;
     const bool crosses = (v[i].y() > p.y()) != (v[j].y() > p.y());
     if (crosses) {
-      const double x = v[j].x() + (p.y() - v[j].y()) * (v[i].x() - v[j].x()) / (v[i].y() - v[j].y());
+      const double x =
+          v[j].x() + (p.y() - v[j].y()) * (v[i].x() - v[j].x()) / (v[i].y() - v[j].y());
       if (p.x() < x) inside = !inside;
     }
   }
@@ -102,6 +105,43 @@ bool segment_hits_polygon(const Polygon& poly, const Vec2& a, const Vec2& b) {
     if (segments_intersect(a, b, v[i], v[(i + 1) % n])) return true;
   }
   return contains(poly, a) || contains(poly, b);
+}
+
+std::vector<std::array<std::size_t, 3>> triangulate(const Polygon& poly) {
+  std::vector<std::array<std::size_t, 3>> tris;
+  const auto& p = poly.points;
+  const std::size_t n = p.size();
+  if (n < 3) return tris;
+  std::vector<std::size_t> idx(n);
+  for (std::size_t i = 0; i < n; ++i) idx[i] = signed_area(poly) >= 0.0 ? i : n - 1 - i;
+  auto inside_triangle = [](const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& q) {
+    return cross(a, b, q) >= 0.0 && cross(b, c, q) >= 0.0 && cross(c, a, q) >= 0.0;
+  };
+  std::size_t guard = 0;
+  while (idx.size() > 3 && guard < 2 * n * n) {
+    bool clipped = false;
+    for (std::size_t k = 0; k < idx.size(); ++k, ++guard) {
+      const std::size_t ia = idx[(k + idx.size() - 1) % idx.size()], ib = idx[k],
+                        ic = idx[(k + 1) % idx.size()];
+      if (cross(p[ia], p[ib], p[ic]) <= 0.0) continue;  // reflex or degenerate corner
+      bool ear = true;
+      for (std::size_t m : idx) {
+        if (m == ia || m == ib || m == ic) continue;
+        if (inside_triangle(p[ia], p[ib], p[ic], p[m])) {
+          ear = false;
+          break;
+        }
+      }
+      if (!ear) continue;
+      tris.push_back({ia, ib, ic});
+      idx.erase(idx.begin() + static_cast<std::ptrdiff_t>(k));
+      clipped = true;
+      break;
+    }
+    if (!clipped) break;
+  }
+  if (idx.size() == 3) tris.push_back({idx[0], idx[1], idx[2]});
+  return tris;
 }
 
 double wrap_angle(double a) {

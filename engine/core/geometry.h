@@ -1,8 +1,9 @@
-// Small 2-D geometry on the water plane (metres, ENU x east / y north): polygons for shores, islands,
-// obstacles and areas; shared by world validation, physics and path planning.
+// Small 2-D geometry on the water plane (metres, ENU x east / y north): polygons for shores,
+// islands, obstacles and areas; shared by world validation, physics and path planning.
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
 #include <optional>
 #include <utility>
 #include <vector>
@@ -32,6 +33,9 @@ double distance_to_segment(const Vec2& p, const Vec2& a, const Vec2& b, Vec2* cl
 double distance_to_boundary(const Polygon& poly, const Vec2& p);
 // True when segment ab crosses or touches the polygon's boundary or lies inside it.
 bool segment_hits_polygon(const Polygon& poly, const Vec2& a, const Vec2& b);
+// Triangulates a simple polygon by ear clipping: index triples into poly.points, counter-clockwise.
+// Returns fewer than n-2 triangles only for degenerate input.
+std::vector<std::array<std::size_t, 3>> triangulate(const Polygon& poly);
 // Wrap an angle into (-pi, pi].
 double wrap_angle(double a);
 

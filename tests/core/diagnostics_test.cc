@@ -7,7 +7,10 @@ namespace flotilla {
 namespace {
 
 TEST(Diagnostics, FormatsPathLineColumnAndHint) {
-  Diagnostic d{Severity::kError, {"worlds/lake.yaml", 12, 5}, "unknown key 'curent'", "did you mean 'current'?"};
+  Diagnostic d{Severity::kError,
+               {"worlds/lake.yaml", 12, 5},
+               "unknown key 'curent'",
+               "did you mean 'current'?"};
   EXPECT_EQ(d.format(),
             "worlds/lake.yaml:12:5: error: unknown key 'curent'\n  hint: did you mean 'current'?");
 }
@@ -28,7 +31,8 @@ TEST(Diagnostics, SinkThrowsAllErrorsAtOnce) {
     FAIL() << "expected LoadError";
   } catch (const LoadError& e) {
     EXPECT_EQ(e.diagnostics().size(), 3u);
-    EXPECT_STREQ(e.what(), "a.yaml:1:1: warning: w\na.yaml:2:3: error: first\na.yaml:4:1: error: second");
+    EXPECT_STREQ(e.what(),
+                 "a.yaml:1:1: warning: w\na.yaml:2:3: error: first\na.yaml:4:1: error: second");
   }
 }
 

@@ -8,7 +8,9 @@
 namespace flotilla {
 namespace {
 
-Polygon square() { return Polygon{{{0, 0}, {10, 0}, {10, 10}, {0, 10}}}; }
+Polygon square() {
+  return Polygon{{{0, 0}, {10, 0}, {10, 10}, {0, 10}}};
+}
 
 TEST(Geometry, AreaAndOrientation) {
   EXPECT_DOUBLE_EQ(signed_area(square()), 100.0);
@@ -46,6 +48,26 @@ TEST(Geometry, WrapAngle) {
   EXPECT_NEAR(wrap_angle(3 * kPi), kPi, 1e-12);
   EXPECT_NEAR(wrap_angle(-kPi / 2 - 2 * kPi), -kPi / 2, 1e-12);
   EXPECT_NEAR(wrap_angle(0.3), 0.3, 1e-15);
+}
+
+}  // namespace
+}  // namespace flotilla
+
+namespace flotilla {
+namespace {
+
+TEST(Geometry, TriangulateConcavePolygonCoversItsArea) {
+  // An L shape (concave) in clockwise order: 6 vertices -> 4 triangles of total area 75.
+  Polygon l{{{0, 0}, {0, 10}, {5, 10}, {5, 5}, {10, 5}, {10, 0}}};
+  const auto tris = triangulate(l);
+  ASSERT_EQ(tris.size(), 4u);
+  double area = 0.0;
+  for (const auto& t : tris) {
+    Polygon tri{{l.points[t[0]], l.points[t[1]], l.points[t[2]]}};
+    EXPECT_GT(signed_area(tri), 0.0);  // counter-clockwise
+    area += signed_area(tri);
+  }
+  EXPECT_NEAR(area, 75.0, 1e-9);
 }
 
 }  // namespace

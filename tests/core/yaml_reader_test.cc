@@ -40,7 +40,8 @@ TEST(YamlReader, WrongTypeIsReportedAtTheValue) {
   MapReader x(m.get("x"), sink, "x");
   EXPECT_DOUBLE_EQ(x.optional_double("speed", 7.0), 7.0);
   ASSERT_EQ(sink.diagnostics().size(), 1u);
-  EXPECT_EQ(sink.diagnostics()[0].format(), "w.yaml:2:10: error: x.speed must be a number, got 'fast'");
+  EXPECT_EQ(sink.diagnostics()[0].format(),
+            "w.yaml:2:10: error: x.speed must be a number, got 'fast'");
 }
 
 TEST(YamlReader, QuotedNumberIsAString) {
