@@ -1,6 +1,6 @@
 // A world and a scenario as loaded from YAML (see docs/world-format.md): the water area, shores,
 // islands, obstacles, current and wind fields, named points and areas, measurement locations, and
-// for a scenario the boats, simulation settings and scripted commands. Plain data, validated on load.
+// for a scenario the boats, simulation settings and scripted commands. Plain data, checked on load.
 #pragma once
 
 #include <cstdint>
@@ -26,7 +26,7 @@ struct RiverCurrent {
   double max_speed_mps = 0.5;
 };
 
-// Rankine vortex: solid-body rotation inside core_radius, 1/r outside; positive = counter-clockwise.
+// Rankine vortex: solid-body rotation inside core_radius, 1/r outside; positive = anticlockwise.
 struct VortexCurrent {
   Vec2 centre_m{0.0, 0.0};
   double core_radius_m = 10.0;
@@ -89,8 +89,8 @@ struct Obstacle {
 struct WorldSpec {
   std::string name;
   std::string source_path;
-  Polygon water;                 // outer shoreline: the water is inside
-  std::vector<Obstacle> islands;  // land inside the water area
+  Polygon water;                    // outer shoreline: the water is inside
+  std::vector<Obstacle> islands;    // land inside the water area
   std::vector<Obstacle> obstacles;  // other static obstacles (piers, buoys), also solid
   CurrentSpec current;
   WindSpec wind;
@@ -119,29 +119,31 @@ struct CommandSpec {
   double time_s = 0.0;
   std::string boat;
   CommandKind kind = CommandKind::kStop;
-  std::vector<Vec2> points_m;           // goto: 1 point; path: the waypoints; station: 1 point
-  std::optional<double> speed_mps;      // overrides the model's cruise speed
-  std::optional<double> radius_m;       // acceptance radius (path, goto) or station radius
+  std::vector<Vec2> points_m;       // goto: 1 point; path: the waypoints; station: 1 point
+  std::optional<double> speed_mps;  // overrides the model's cruise speed
+  std::optional<double> radius_m;   // acceptance radius (path, goto) or station radius
   SourceLocation where;
 };
 
 struct SimSettings {
   Fidelity fidelity = Fidelity::kFull;
-  double dt_s = 1.0 / 240.0;       // physics step
+  double dt_s = 1.0 / 240.0;  // physics step
   std::uint64_t seed = 1;
   double duration_s = 300.0;
-  double control_rate_hz = 20.0;   // controllers run every round(1/(rate dt)) ticks
-  double record_rate_hz = 10.0;    // recorder samples boat states at this rate
-  bool stop_when_idle = false;     // end early once every boat finished its commands
+  double control_rate_hz = 20.0;  // controllers run every round(1/(rate dt)) ticks
+  double record_rate_hz = 10.0;   // recorder samples boat states at this rate
+  bool stop_when_idle = false;    // end early once every boat finished its commands
 };
 
 struct ScenarioSpec {
   std::string name;
+  std::string description;  // optional free text (`description:`)
   std::string source_path;
   WorldSpec world;
   std::vector<BoatSpec> boats;
   SimSettings sim;
   std::vector<CommandSpec> commands;  // sorted by time (stable: file order within one time)
+  std::vector<Diagnostic> warnings;   // non-fatal findings of the loader, for the CLI to print
 };
 
 }  // namespace flotilla::world

@@ -1,0 +1,6 @@
+# engine/world: scenario and world files (YAML) -> checked WorldSpec / ScenarioSpec.
+flotilla_library(world
+  SOURCES layered_yaml.cc include_loader.cc read_helpers.cc name_registry.cc grid_csv.cc
+          current_loader.cc world_loader.cc world_validator.cc boat_loader.cc sim_loader.cc
+          command_loader.cc scenario_loader.cc
+  PUBLIC_DEPS flotilla::core)

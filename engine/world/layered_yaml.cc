@@ -1,0 +1,109 @@
+// Key-by-key merging of scenario mappings across included files, without copying nodes.
+#include "engine/world/layered_yaml.h"
+
+namespace flotilla::world {
+namespace {
+
+// The scalar `type` of a mapping, or "" when it has none.
+std::string type_of(const YamlValue& v) {
+  const YAML::Node t = v.node()["type"];
+  return t.IsDefined() && t.IsScalar() ? t.Scalar() : std::string();
+}
+
+}  // namespace
+
+LayeredValue::LayeredValue(YamlValue single) {
+  if (single.defined()) layers_.push_back(std::move(single));
+}
+
+LayeredValue::LayeredValue(std::vector<YamlValue> layers) : layers_(std::move(layers)) {}
+
+SourceLocation LayeredValue::where() const {
+  return defined() ? layers_.front().where() : SourceLocation{};
+}
+
+LayeredMap::LayeredMap(const LayeredValue& value, DiagnosticSink& sink, std::string what)
+    : sink_(sink), what_(std::move(what)) {
+  if (!value.defined()) {
+    readers_.emplace_back(YamlValue(), sink_, what_);  // reports "must be a mapping"
+  } else {
+    for (const YamlValue& layer : value.layers()) readers_.emplace_back(layer, sink_, what_);
+  }
+  ok_ = readers_.front().ok();
+}
+
+LayeredValue LayeredMap::get(const std::string& key) {
+  std::vector<YamlValue> found;
+  for (MapReader& r : readers_) {
+    YamlValue v = r.get(key);
+    if (v.defined()) found.push_back(std::move(v));
+  }
+  if (found.empty() || found.front().is_null()) return {};
+  std::vector<YamlValue> chain{found.front()};
+  if (found.front().is_map()) {
+    const std::string type = type_of(found.front());
+    for (std::size_t i = 1; i < found.size(); ++i) {
+      // A lower non-mapping (or null) is replaced whole; so is a mapping of another `type`.
+      if (!found[i].is_map()) break;
+      const std::string lower_type = type_of(found[i]);
+      if (!type.empty() && !lower_type.empty() && lower_type != type) break;
+      chain.push_back(found[i]);
+    }
+  }
+  return LayeredValue(std::move(chain));
+}
+
+LayeredValue LayeredMap::required(const std::string& key) {
+  LayeredValue v = get(key);
+  if (ok_ && !v.defined()) sink_.error(where(), what_ + " is missing the key '" + key + "'");
+  return v;
+}
+
+std::optional<double> LayeredMap::required_double(const std::string& key) {
+  LayeredValue v = required(key);
+  if (!v.defined()) return std::nullopt;
+  return v.top().as_double(sink_, child(key));
+}
+
+std::optional<double> LayeredMap::optional_double(const std::string& key) {
+  LayeredValue v = get(key);
+  if (!v.defined()) return std::nullopt;
+  return v.top().as_double(sink_, child(key));
+}
+
+double LayeredMap::optional_double(const std::string& key, double fallback) {
+  return optional_double(key).value_or(fallback);
+}
+
+std::optional<std::string> LayeredMap::required_string(const std::string& key) {
+  LayeredValue v = required(key);
+  if (!v.defined()) return std::nullopt;
+  return v.top().as_string(sink_, child(key));
+}
+
+std::string LayeredMap::optional_string(const std::string& key, const std::string& fallback) {
+  LayeredValue v = get(key);
+  if (!v.defined()) return fallback;
+  return v.top().as_string(sink_, child(key)).value_or(fallback);
+}
+
+bool LayeredMap::optional_bool(const std::string& key, bool fallback) {
+  LayeredValue v = get(key);
+  if (!v.defined()) return fallback;
+  return v.top().as_bool(sink_, child(key)).value_or(fallback);
+}
+
+void LayeredMap::allow(const std::vector<std::string>& keys) {
+  for (MapReader& r : readers_) r.allow(keys);
+}
+
+void LayeredMap::finish() {
+  // Lowest priority first, so the messages follow the order the files were included in.
+  for (auto it = readers_.rbegin(); it != readers_.rend(); ++it) it->finish();
+}
+
+SourceLocation LayeredMap::where() const {
+  return readers_.front().value().where();
+}
+
+}  // namespace flotilla::world

@@ -1,0 +1,119 @@
+// The `sim:` section: fidelity, fixed step, seed, duration and the controller/recorder rates.
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+
+#include "engine/world/read_helpers.h"
+#include "engine/world/scenario_sections.h"
+
+namespace flotilla::world {
+namespace {
+
+// Default physics steps: full 6-DOF needs ~240 Hz for heave/roll/pitch (omega dt ~ 0.07); the
+// planar model's fastest mode is surge (time constant ~2 s), so 40 Hz is ample.
+constexpr double kFullDt_s = 1.0 / 240.0;
+constexpr double kPlanarDt_s = 1.0 / 40.0;
+// Above this step the full model's heave and roll are poorly resolved.
+constexpr double kFullMaxDt_s = 1.0 / 100.0;
+
+// "1/240" written as a plain scalar; nullopt when the text is not such a fraction.
+std::optional<double> parse_fraction(const std::string& s) {
+  const auto slash = s.find('/');
+  if (slash == std::string::npos) return std::nullopt;
+  const std::string a = s.substr(0, slash), b = s.substr(slash + 1);
+  char* end_a = nullptr;
+  char* end_b = nullptr;
+  const double num = std::strtod(a.c_str(), &end_a);
+  const double den = std::strtod(b.c_str(), &end_b);
+  if (a.empty() || b.empty() || *end_a != '\0' || *end_b != '\0' || den == 0.0) return std::nullopt;
+  return num / den;
+}
+
+std::optional<double> read_dt(LayeredMap& m) {
+  LayeredValue v = m.get("dt_s");
+  if (!v.defined()) return std::nullopt;
+  std::optional<double> dt;
+  if (v.top().is_scalar() && v.top().node().Tag() != "!")
+    dt = parse_fraction(v.top().node().Scalar());
+  if (!dt) dt = v.top().as_double(m.sink(), m.child("dt_s"));
+  if (!dt) return std::nullopt;
+  if (!(*dt > 0.0) || !std::isfinite(*dt)) {
+    m.sink().error(v.where(), m.child("dt_s") + " must be > 0, got " + format_number(*dt));
+    return std::nullopt;
+  }
+  return dt;
+}
+
+// Warns when a rate is faster than the physics or does not divide it evenly.
+// `dt_where` locates the step when the rate itself was left at its default.
+void check_rate(LayeredMap& m, const std::string& key, double rate_hz, double dt_s,
+                const SourceLocation& dt_where) {
+  const LayeredValue given = m.get(key);
+  if (!given.defined() && dt_where.line == 0) return;  // both defaults: 240 / 20 divide evenly
+  const double ticks = 1.0 / (rate_hz * dt_s);
+  const double physics_hz = 1.0 / dt_s;
+  const SourceLocation where = given.defined() ? given.where() : dt_where;
+  if (ticks < 1.0 - 1e-9) {
+    m.sink().warning(where, m.child(key) + " " + format_number(rate_hz) +
+                                " Hz is faster than the physics (" + format_number(physics_hz) +
+                                " Hz); it runs every tick");
+  } else if (std::abs(ticks - std::round(ticks)) > 1e-6) {
+    const double every = std::max(1.0, std::round(ticks));
+    m.sink().warning(where, m.child(key) + " " + format_number(rate_hz) +
+                                " Hz does not divide the physics rate (" +
+                                format_number(physics_hz) + " Hz); it runs every " +
+                                format_number(every) + " ticks (" +
+                                format_number(physics_hz / every) + " Hz)");
+  }
+}
+
+}  // namespace
+
+SimSettings read_sim(const LayeredValue& value, DiagnosticSink& sink) {
+  SimSettings s;
+  if (!value.defined()) return s;
+  LayeredMap m(value, sink, "sim");
+  if (!m.ok()) return s;
+  LayeredValue fidelity = m.get("fidelity");
+  if (fidelity.defined()) {
+    auto f = fidelity.top().as_string(sink, m.child("fidelity"));
+    if (f == "full") {
+      s.fidelity = Fidelity::kFull;
+    } else if (f == "planar") {
+      s.fidelity = Fidelity::kPlanar;
+    } else if (f) {
+      const std::string guess = closest_match(*f, {"full", "planar"});
+      sink.error(fidelity.where(), "unknown fidelity '" + *f + "'",
+                 guess.empty() ? "one of: full, planar" : "did you mean '" + guess + "'?");
+    }
+  }
+  s.dt_s = s.fidelity == Fidelity::kFull ? kFullDt_s : kPlanarDt_s;
+  const auto dt = read_dt(m);
+  if (dt) s.dt_s = *dt;
+  if (dt && s.fidelity == Fidelity::kFull && *dt > kFullMaxDt_s) {
+    sink.warning(m.get("dt_s").where(),
+                 "sim.dt_s " + format_number(*dt) + " s is coarse for full fidelity",
+                 "the 6-DOF hull wants about 1/240 s; use fidelity: planar for large steps");
+  }
+  LayeredValue seed = m.get("seed");
+  if (seed.defined()) {
+    if (auto v = seed.top().as_int(sink, m.child("seed"))) {
+      if (*v < 0) {
+        sink.error(seed.where(), "sim.seed must be >= 0, got " + std::to_string(*v));
+      } else {
+        s.seed = static_cast<std::uint64_t>(*v);
+      }
+    }
+  }
+  s.duration_s = read_bounded(m, "duration_s", Bound::kPositive, s.duration_s);
+  s.control_rate_hz = read_bounded(m, "control_rate_hz", Bound::kPositive, s.control_rate_hz);
+  s.record_rate_hz = read_bounded(m, "record_rate_hz", Bound::kPositive, s.record_rate_hz);
+  s.stop_when_idle = m.optional_bool("stop_when_idle", s.stop_when_idle);
+  const SourceLocation dt_where = dt ? m.get("dt_s").where() : SourceLocation{};
+  check_rate(m, "control_rate_hz", s.control_rate_hz, s.dt_s, dt_where);
+  check_rate(m, "record_rate_hz", s.record_rate_hz, s.dt_s, dt_where);
+  m.finish();
+  return s;
+}
+
+}  // namespace flotilla::world

@@ -1,0 +1,43 @@
+// Helpers for world tests: a unique temporary folder with a placeholder boat model, and loading
+// scenario text there with the error diagnostics returned as one string.
+#pragma once
+
+#include <string>
+
+#include "engine/world/scenario_loader.h"
+
+namespace flotilla::world::testing {
+
+// A fresh folder under the system temp dir, removed with its contents on destruction. It holds
+// `boat.urdf`, a placeholder file: the scenario loader only checks that a model file exists.
+class TempDir {
+ public:
+  TempDir();
+  ~TempDir();
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+
+  const std::string& path() const { return path_; }
+  // Writes `text` to path()/name (creating folders) and returns the full path.
+  std::string write(const std::string& name, const std::string& text) const;
+  std::string file(const std::string& name) const { return path_ + "/" + name; }
+
+ private:
+  std::string path_;
+};
+
+// Loads `text` as the scenario file `name` in `dir`. Returns the formatted error diagnostics (one
+// per line, warnings left out), or "" when the scenario loaded.
+std::string load_errors(const TempDir& dir, const std::string& text,
+                        const std::string& name = "s.yaml");
+// The formatted warnings of a scenario that loads (fails the test when it does not).
+std::string load_warnings(const TempDir& dir, const std::string& text,
+                          const std::string& name = "s.yaml");
+
+// A valid scenario header: format, a 100 x 100 m square lake (0..100) and `world_extra` appended
+// to the world section (indented by the caller with two spaces).
+std::string square_world(const std::string& world_extra = "");
+// One boat 'a' at (50, 50) using boat.urdf.
+inline const char* kOneBoat = "boats:\n  - {name: a, model: boat.urdf, position: [50, 50]}\n";
+
+}  // namespace flotilla::world::testing
