@@ -73,6 +73,41 @@ TEST(MeshLoader, ObjKeepsItsAxes) {
   EXPECT_TRUE(m.normals[m.indices[0]].isApprox(Eigen::Vector3f(0, 0, 1), 1e-5f));
 }
 
+// COLLADA with <up_axis>Y_UP</up_axis>: taken as written (ROS convention), not re-oriented.
+const char* kTriangleDae = R"(<?xml version="1.0" encoding="utf-8"?>
+<COLLADA xmlns="http://www.collada.org/2005/11/COLLADASchema" version="1.4.1">
+  <asset><unit name="meter" meter="1"/><up_axis>Y_UP</up_axis></asset>
+  <library_geometries>
+    <geometry id="tri" name="tri">
+      <mesh>
+        <source id="pos">
+          <float_array id="pos-array" count="9">0 0 0 1 0 0 0 1 0</float_array>
+          <technique_common>
+            <accessor source="#pos-array" count="3" stride="3">
+              <param name="X" type="float"/><param name="Y" type="float"/><param name="Z" type="float"/>
+            </accessor>
+          </technique_common>
+        </source>
+        <vertices id="verts"><input semantic="POSITION" source="#pos"/></vertices>
+        <triangles count="1"><input semantic="VERTEX" source="#verts" offset="0"/><p>0 1 2</p></triangles>
+      </mesh>
+    </geometry>
+  </library_geometries>
+  <library_visual_scenes>
+    <visual_scene id="scene"><node id="n"><instance_geometry url="#tri"/></node></visual_scene>
+  </library_visual_scenes>
+  <scene><instance_visual_scene url="#scene"/></scene>
+</COLLADA>
+)";
+
+TEST(MeshLoader, ColladaIsTakenAsWritten) {
+  const TriangleMesh m = load_ok(testing::add_file("mesh/triangle.dae", kTriangleDae));
+  ASSERT_EQ(m.indices.size(), 3u);
+  Eigen::Vector3f lo, hi;
+  ASSERT_TRUE(mesh_bounds(m, lo, hi));
+  EXPECT_TRUE(hi.isApprox(Eigen::Vector3f(1, 1, 0))) << hi.transpose();
+}
+
 TEST(MeshLoader, QuadsAreTriangulated) {
   const std::string path =
       testing::add_file("mesh/quad.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n");

@@ -173,6 +173,35 @@ TEST(ModelErrors, InertiaRotatedByOriginIsRejectedUnlessAxisAligned) {
   EXPECT_TRUE(m.com_m.isApprox(Eigen::Vector3d(0.1, 0, 0)));
 }
 
+TEST(ModelErrors, InertiaRotatedOffTheBodyAxes) {
+  const std::string p = model(
+      "inertia_rpy", urdf_with_link("    <inertial>\n"
+                                    "      <origin rpy=\"0 0 0.3\"/>\n"
+                                    "      <mass value=\"10\"/>\n"
+                                    "      <inertia ixx=\"0.25\" ixy=\"0\" ixz=\"0\" iyy=\"0.9\" "
+                                    "iyz=\"0\" izz=\"1.0\"/>\n"
+                                    "    </inertial>\n" +
+                                    kCollision));
+  const std::string e = load_error(p);
+  EXPECT_EQ(e.substr(0, e.find('(')),
+            "builtin:test/inertia_rpy/boat.urdf:7:7: error: inertia tensor has products of inertia "
+            "in the body frame ");
+  EXPECT_NE(e.find("(ixy=-0.183509, ixz=0, iyz=0)"), std::string::npos) << e;  // (Ixx - Iyy) s c
+}
+
+TEST(ModelErrors, ExtensionElementWithoutSidecar) {
+  const std::string p = model("extnoattr",
+                              "<robot name=\"t\">\n"
+                              "  <flotilla/>\n"
+                              "  <flotilla sidecar=\"boat.yaml\"/>\n"
+                              "  <link name=\"base\">\n" +
+                                  kInertial + kCollision + "  </link>\n</robot>\n");
+  EXPECT_EQ(load_error(p),
+            "builtin:test/extnoattr/boat.urdf:3:3: error: more than one <flotilla> element\n"
+            "builtin:test/extnoattr/boat.urdf:2:3: error: <flotilla> needs a sidecar=\"FILE.yaml\" "
+            "attribute");
+}
+
 TEST(ModelErrors, NoCollision) {
   const std::string p = model("nocollision", urdf_with_link(kInertial));
   EXPECT_EQ(load_error(p),
