@@ -3,9 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 #include "engine/core/file_io.h"
 #include "engine/world/scenario_loader.h"
+#include "tests/world/scenario_test_util.h"
 
 namespace flotilla::world {
 namespace {
@@ -83,6 +85,44 @@ TEST(DataFiles, WindyLakeOverridesTheDefault) {
   EXPECT_EQ(windy.world.locations.size(), 30u);
   EXPECT_EQ(windy.boats.size(), lake.boats.size());
   EXPECT_NE(windy.sim.seed, lake.sim.seed);
+}
+
+}  // namespace
+}  // namespace flotilla::world
+
+namespace flotilla::world {
+namespace {
+
+// The yaml blocks of docs/world-format.md, in order.
+std::vector<std::string> doc_yaml_blocks() {
+  const auto doc = read_file(std::string(FLOTILLA_SOURCE_DIR) + "/docs/world-format.md");
+  std::vector<std::string> blocks;
+  if (!doc) return blocks;
+  std::size_t pos = 0;
+  while ((pos = doc->find("```yaml\n", pos)) != std::string::npos) {
+    pos += 8;
+    const std::size_t end = doc->find("```", pos);
+    if (end == std::string::npos) break;
+    blocks.push_back(doc->substr(pos, end - pos));
+    pos = end + 3;
+  }
+  return blocks;
+}
+
+TEST(DocsExample, CompleteExampleAndItsOverrideLoad) {
+  const auto blocks = doc_yaml_blocks();
+  ASSERT_EQ(blocks.size(), 2u) << "docs/world-format.md should hold the example and its override";
+  testing::TempDir dir;
+  dir.write("models/airboat/airboat.urdf", "placeholder");
+  const ScenarioSpec s = load_scenario(dir.write("worlds/pond-survey.yaml", blocks[0]));
+  EXPECT_TRUE(s.warnings.empty()) << s.warnings.front().format();
+  EXPECT_EQ(s.boats.size(), 2u);
+  EXPECT_EQ(s.world.locations.size(), 3u);
+  EXPECT_EQ(s.commands.size(), 4u);
+  const ScenarioSpec w = load_scenario(dir.write("worlds/pond-windy.yaml", blocks[1]));
+  EXPECT_EQ(w.world.wind.mean_velocity_mps, Vec2(6, 0));
+  EXPECT_DOUBLE_EQ(w.world.wind.gust_stddev_mps, 0.5);
+  EXPECT_EQ(w.sim.seed, 43u);
 }
 
 }  // namespace

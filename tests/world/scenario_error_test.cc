@@ -170,6 +170,10 @@ TEST_F(ScenarioError, StopWhenIdleNotABoolean) {
             at(7, 23) + "sim.stop_when_idle must be true or false, got 'maybe'");
 }
 
+TEST_F(ScenarioError, SimNotAMapping) {
+  EXPECT_EQ(sim_errors("sim: fast\n"), at(7, 6) + "sim must be a mapping (key: value), got 'fast'");
+}
+
 TEST_F(ScenarioError, UnknownSimKey) {
   EXPECT_EQ(sim_errors("sim: {duration: 5}\n"),
             at(7, 7) + "unknown key 'duration' in sim\n  hint: did you mean 'duration_s'?");

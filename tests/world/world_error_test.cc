@@ -80,6 +80,16 @@ TEST_F(WorldError, MissingWorld) {
             at(1, 1) + "scenario is missing the key 'world'");
 }
 
+TEST_F(WorldError, WorldNotAMapping) {
+  EXPECT_EQ(errors("format: flotilla-scenario/1\nworld: [1, 2]\n" + std::string(kOneBoat)),
+            at(2, 8) + "world must be a mapping (key: value), got a list");
+}
+
+TEST_F(WorldError, IncludeNotAString) {
+  EXPECT_EQ(errors(square_world() + kOneBoat + "include: {a: 1}\n"),
+            at(6, 10) + "include must be a string, got a mapping");
+}
+
 TEST_F(WorldError, MissingWater) {
   EXPECT_EQ(errors("format: flotilla-scenario/1\nworld:\n  name: x\n" + std::string(kOneBoat)),
             at(3, 3) + "world is missing the key 'water'");
