@@ -287,6 +287,22 @@ TEST(ModelErrors, UrdfdomRejectsBadNumbers) {
             "element for Link [base]");
 }
 
+TEST(ModelErrors, UrdfdomPrintsNothing) {
+  const std::string p = model("quiet", urdf_with_link(kInertial +
+                                                      "    <visual><origin rpy=\"a b c\"/>"
+                                                      "<geometry><box size=\"1 1 1\"/></geometry>"
+                                                      "</visual>\n" +
+                                                      kCollision));
+  ::testing::internal::CaptureStderr();
+  ::testing::internal::CaptureStdout();
+  const std::string e = load_error(p);
+  const std::string out = ::testing::internal::GetCapturedStdout();
+  const std::string err = ::testing::internal::GetCapturedStderr();
+  EXPECT_EQ(out + err, "");
+  EXPECT_EQ(e.rfind("builtin:test/quiet/boat.urdf:3:3: error: urdfdom rejected the URDF: ", 0), 0u)
+      << e;
+}
+
 TEST(ModelErrors, AllProblemsReportedTogether) {
   add_file("several/boat.yaml", "hull:\n  lenth_m: 1.0\n");
   const std::string p = add_file(
