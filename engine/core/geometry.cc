@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 namespace flotilla {
@@ -91,7 +92,7 @@ double distance_to_segment(const Vec2& p, const Vec2& a, const Vec2& b, Vec2* cl
 }
 
 double distance_to_boundary(const Polygon& poly, const Vec2& p) {
-  double best = INFINITY;
+  double best = std::numeric_limits<double>::infinity();
   const auto& v = poly.points;
   for (std::size_t i = 0, n = v.size(); i < n; ++i) {
     best = std::min(best, distance_to_segment(p, v[i], v[(i + 1) % n]));
