@@ -1,6 +1,9 @@
 // Key-by-key merging of scenario mappings across included files, without copying nodes.
 #include "engine/world/layered_yaml.h"
 
+#include <algorithm>
+#include <memory>
+
 namespace flotilla::world {
 namespace {
 
@@ -8,6 +11,27 @@ namespace {
 std::string type_of(const YamlValue& v) {
   const YAML::Node t = v.node()["type"];
   return t.IsDefined() && t.IsScalar() ? t.Scalar() : std::string();
+}
+
+// yaml-cpp keeps both entries of a repeated key and lookups see only the first: report the rest.
+void report_duplicate_keys(const YamlValue& map, DiagnosticSink& sink, const std::string& what) {
+  if (!map.is_map()) return;
+  std::vector<std::pair<std::string, SourceLocation>> seen;
+  auto path = std::make_shared<const std::string>(map.path());
+  for (auto it = map.node().begin(); it != map.node().end(); ++it) {
+    if (!it->first.IsScalar()) continue;
+    const std::string key = it->first.Scalar();
+    const SourceLocation where = YamlValue(it->first, path).where();
+    auto first = std::find_if(seen.begin(), seen.end(),
+                              [&](const auto& entry) { return entry.first == key; });
+    if (first != seen.end()) {
+      sink.error(where, "duplicate key '" + key + "' in " + what,
+                 "first given at line " + std::to_string(first->second.line) +
+                     "; only one of them would be used");
+    } else {
+      seen.emplace_back(key, where);
+    }
+  }
 }
 
 }  // namespace
@@ -30,6 +54,7 @@ LayeredMap::LayeredMap(const LayeredValue& value, DiagnosticSink& sink, std::str
     for (const YamlValue& layer : value.layers()) readers_.emplace_back(layer, sink_, what_);
   }
   ok_ = readers_.front().ok();
+  for (const MapReader& r : readers_) report_duplicate_keys(r.value(), sink_, what_);
 }
 
 LayeredValue LayeredMap::get(const std::string& key) {

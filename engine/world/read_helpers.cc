@@ -48,6 +48,20 @@ std::optional<PolygonSource> read_polygon(const YamlValue& v, DiagnosticSink& si
     sink.error(v.where(), what + " needs at least 3 points, got " + std::to_string(n));
     return std::nullopt;
   }
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t next = (i + 1) % n;
+    if ((out.polygon.points[i] - out.polygon.points[next]).norm() > 1e-9) continue;
+    if (next == 0) {
+      sink.error(out.point_where[i],
+                 what + ": the last point repeats the first " + format_point(out.polygon.points[0]),
+                 "polygons close by themselves; leave out the last point");
+    } else {
+      sink.error(out.point_where[next], what + ": point " + std::to_string(next) +
+                                            " repeats point " + std::to_string(i) + " " +
+                                            format_point(out.polygon.points[i]));
+    }
+    return std::nullopt;
+  }
   if (auto hit = find_self_intersection(out.polygon)) {
     const auto [i, j] = *hit;
     auto edge = [n](std::size_t e) {

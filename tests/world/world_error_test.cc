@@ -129,6 +129,29 @@ TEST_F(WorldError, SelfIntersectingPolygonNamesTheEdges) {
                 "at shared corners");
 }
 
+TEST_F(WorldError, ClosedPolygonRepeatsItsFirstPoint) {
+  EXPECT_EQ(errors("format: flotilla-scenario/1\nworld:\n"
+                   "  water: [[0, 0], [100, 0], [100, 100], [0, 100], [0, 0]]\n" +
+                   std::string(kOneBoat)),
+            at(3, 51) +
+                "world.water: the last point repeats the first (0, 0)\n"
+                "  hint: polygons close by themselves; leave out the last point");
+}
+
+TEST_F(WorldError, PolygonRepeatsAPoint) {
+  EXPECT_EQ(errors("format: flotilla-scenario/1\nworld:\n"
+                   "  water: [[0, 0], [100, 0], [100, 0], [100, 100], [0, 100]]\n" +
+                   std::string(kOneBoat)),
+            at(3, 29) + "world.water: point 2 repeats point 1 (100, 0)");
+}
+
+TEST_F(WorldError, DuplicateKey) {
+  EXPECT_EQ(errors(square_world() + kOneBoat + "sim: {seed: 1}\nsim: {seed: 2}\n"),
+            at(7, 1) +
+                "duplicate key 'sim' in scenario\n"
+                "  hint: first given at line 6; only one of them would be used");
+}
+
 TEST_F(WorldError, ZeroAreaPolygon) {
   EXPECT_EQ(errors("format: flotilla-scenario/1\nworld:\n  water: [[0, 0], [50, 0], [100, 0]]\n" +
                    std::string(kOneBoat)),
