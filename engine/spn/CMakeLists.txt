@@ -1,0 +1,6 @@
+# engine/spn: the SAMI Petri Net plan runtime (nets, events, requirements, sub-missions, variables,
+# interrupts, plan files, recording, replay). Depends only on engine/core.
+flotilla_library(spn
+  SOURCES value.cc requirement.cc catalogue.cc markup.cc net.cc plan_loader.cc plan_validator.cc
+          runtime.cc firing.cc recorder.cc replay.cc dot_export.cc
+  PUBLIC_DEPS flotilla::core yaml-cpp)

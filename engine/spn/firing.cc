@@ -1,0 +1,536 @@
+// The firing rules (thesis Algorithms 1-3, docs/spn-semantics.md): enabling, the deterministic
+// cascade, firing with take/consume/add, entering places (output events, sub-missions, end places)
+// and leaving them (output-event pruning, barriers, arming for unsolicited events).
+#include <algorithm>
+
+#include "engine/spn/runtime.h"
+
+namespace flotilla::spn {
+namespace {
+
+const std::vector<ProxyId> kNoProxies;
+const std::vector<TaskId> kNoTasks;
+
+// Relevant proxies and tasks of a transition: the union over its input events' received lists.
+struct Relevant {
+  const std::vector<ProxyId>* proxies = &kNoProxies;
+  const std::vector<TaskId>* tasks = &kNoTasks;
+  std::vector<ProxyId> own_proxies;
+  std::vector<TaskId> own_tasks;
+
+  explicit Relevant(const std::vector<SlotState>& slots) {
+    if (slots.size() == 1) {
+      proxies = &slots[0].proxies;
+      tasks = &slots[0].tasks;
+      return;
+    }
+    for (const SlotState& st : slots) {
+      own_proxies.insert(own_proxies.end(), st.proxies.begin(), st.proxies.end());
+      own_tasks.insert(own_tasks.end(), st.tasks.begin(), st.tasks.end());
+    }
+    std::sort(own_proxies.begin(), own_proxies.end());
+    own_proxies.erase(std::unique(own_proxies.begin(), own_proxies.end()), own_proxies.end());
+    std::sort(own_tasks.begin(), own_tasks.end());
+    own_tasks.erase(std::unique(own_tasks.begin(), own_tasks.end()), own_tasks.end());
+    proxies = &own_proxies;
+    tasks = &own_tasks;
+  }
+};
+
+bool has(const std::vector<ProxyId>& v, ProxyId x) { return std::binary_search(v.begin(), v.end(), x); }
+
+// Takes one token equal to `t` out of `pool` (sub-mission tokens are matched by identity).
+bool take_from(std::vector<Token>& pool, const Token& t) {
+  auto it = std::find(pool.begin(), pool.end(), t);
+  if (it == pool.end()) return false;
+  pool.erase(it);
+  return true;
+}
+
+}  // namespace
+
+void Runtime::add_candidates(InstanceId id, const std::vector<int>& transitions) {
+  for (int t : transitions) candidates_.insert(TransitionKey{id, t});
+}
+
+void Runtime::cascade() {
+  int fired = 0;
+  while (!candidates_.empty()) {
+    const TransitionKey key = *candidates_.begin();
+    candidates_.erase(candidates_.begin());
+    const InstanceState& s = inst(key.instance);
+    if (s.status != InstanceStatus::kRunning) continue;
+    // Enabling is re-checked right before each firing: an earlier firing may have taken the tokens.
+    if (!enabled(s, key.transition)) continue;
+    if (++fired > options_.max_firings_per_cascade) {
+      Record r;
+      r.kind = RecordKind::kError;
+      r.instance = s.root;
+      r.plan = s.plan;
+      r.element = key.transition;
+      r.text = "more than " + std::to_string(options_.max_firings_per_cascade) +
+               " firings without waiting for an event (livelock); mission aborted";
+      record(std::move(r));
+      stop_instance(s.root, InstanceStatus::kAborted);
+      candidates_.clear();
+      return;
+    }
+    fire(key.instance, key.transition);
+  }
+}
+
+bool Runtime::token_matches(const InstanceState& s, const Token& t, Criterion c, int task_index,
+                            const std::vector<ProxyId>& proxies,
+                            const std::vector<TaskId>& tasks) const {
+  switch (c) {
+    case Criterion::kGeneric: return t.kind == TokenKind::kGeneric;
+    case Criterion::kAnyProxy: return t.kind == TokenKind::kProxy;
+    case Criterion::kAnyTask: return t.kind == TokenKind::kTask;
+    case Criterion::kAnyToken: return true;
+    case Criterion::kSpecificTask:
+      return t.kind == TokenKind::kTask && task_index >= 0 &&
+             t.task == s.tasks[static_cast<std::size_t>(task_index)];
+    case Criterion::kRelevantToken:
+      if (t.kind == TokenKind::kProxy) return has(proxies, t.proxy);
+      if (t.kind == TokenKind::kTask) {
+        if (std::binary_search(tasks.begin(), tasks.end(), t.task)) return true;
+        const ProxyId owner = state_.tasks[static_cast<std::size_t>(t.task)].proxy;
+        return owner != kNoProxy && has(proxies, owner);
+      }
+      return false;
+    case Criterion::kSubMissionToken: return false;  // matched against returned tokens instead
+  }
+  return false;
+}
+
+std::vector<Token> Runtime::returned_tokens(const InstanceState& s, int place) const {
+  std::vector<Token> out;
+  for (const ChildRef& c : s.children) {
+    if (c.place != place) continue;
+    const InstanceState& child = inst(c.child);
+    if (child.complete) out.insert(out.end(), child.returned.begin(), child.returned.end());
+  }
+  return out;
+}
+
+bool Runtime::requirement_holds(const InstanceState& s, const PlaceState& place, int place_index,
+                                const InRequirement& r, const std::vector<ProxyId>& proxies,
+                                const std::vector<TaskId>& tasks) const {
+  if (r.op == InOp::kNone) return true;
+  if (r.op == InOp::kAll) {
+    if (proxies.empty() && tasks.empty()) return false;
+    for (ProxyId p : proxies) {
+      const bool present = std::any_of(place.tokens.begin(), place.tokens.end(), [&](const PlacedToken& t) {
+        return t.token.kind == TokenKind::kProxy && t.token.proxy == p;
+      });
+      if (!present) return false;
+    }
+    for (TaskId k : tasks) {
+      const bool present = std::any_of(place.tokens.begin(), place.tokens.end(), [&](const PlacedToken& t) {
+        return t.token.kind == TokenKind::kTask && t.token.task == k;
+      });
+      if (!present) return false;
+    }
+    return true;
+  }
+  // Count matching tokens, stopping as soon as the answer is known.
+  const int stop_at = r.op == InOp::kAbsent ? 1 : r.count;
+  int count = 0;
+  if (r.criterion == Criterion::kSubMissionToken) {
+    std::vector<Token> pool = returned_tokens(s, place_index);
+    for (const PlacedToken& t : place.tokens) {
+      if (count >= stop_at) break;
+      if (take_from(pool, t.token)) ++count;
+    }
+  } else {
+    for (const PlacedToken& t : place.tokens) {
+      if (count >= stop_at) break;
+      if (token_matches(s, t.token, r.criterion, r.task_index, proxies, tasks)) ++count;
+    }
+  }
+  switch (r.op) {
+    case InOp::kAbsent: return count == 0;
+    case InOp::kAtLeast: return count >= r.count;
+    case InOp::kLessThan: return count < r.count;
+    default: return true;
+  }
+}
+
+bool Runtime::gates_open(const InstanceState& s, int place) const {
+  const PlaceSpec& ps = plan_of(s).places[static_cast<std::size_t>(place)];
+  // An empty sub-mission place runs nothing, so it holds nothing back (this lets `absent P` guard
+  // on an interrupt's sub-mission place, as in the CLV plan's end transition).
+  if (s.places[static_cast<std::size_t>(place)].tokens.empty()) return true;
+  for (std::size_t k = 0; k < ps.submissions.size(); ++k) {
+    bool done = false;
+    for (const ChildRef& c : s.children) {
+      if (c.place == place && c.submission == static_cast<int>(k) && inst(c.child).complete) {
+        done = true;
+        break;
+      }
+    }
+    if (!done) return false;
+  }
+  return true;
+}
+
+bool Runtime::enabled(const InstanceState& s, int transition) const {
+  const TransitionSpec& ts = plan_of(s).transitions[static_cast<std::size_t>(transition)];
+  const auto& slots = s.slots[static_cast<std::size_t>(transition)];
+  // Algorithm 1: every input event received (blocking ones from every proxy on the input places),
+  for (std::size_t i = 0; i < slots.size(); ++i) {
+    if (!slots[i].received) return false;
+    if (!ts.inputs[i].blocking) continue;
+    bool any = false;
+    for (int p : ts.in_places) {
+      for (const PlacedToken& t : s.places[static_cast<std::size_t>(p)].tokens) {
+        if (t.token.kind != TokenKind::kProxy) continue;
+        any = true;
+        if (!has(slots[i].proxies, t.token.proxy)) return false;
+      }
+    }
+    if (!any) return false;
+  }
+  // every incoming requirement satisfied,
+  const Relevant rel(slots);
+  for (const InEdge& e : ts.in_edges) {
+    const PlaceState& place = s.places[static_cast<std::size_t>(e.place)];
+    for (const InRequirement& r : e.requirements) {
+      if (!requirement_holds(s, place, e.place, r, *rel.proxies, *rel.tasks)) return false;
+    }
+  }
+  // and every sub-mission on every input place complete.
+  for (int p : ts.in_places) {
+    if (!gates_open(s, p)) return false;
+  }
+  return true;
+}
+
+void Runtime::fire(InstanceId id, int transition) {
+  InstanceState& s = inst(id);
+  const PlanModel& pm = plan_of(s);
+  const TransitionSpec& ts = pm.transitions[static_cast<std::size_t>(transition)];
+  const Relevant rel(s.slots[static_cast<std::size_t>(transition)]);
+  const std::vector<ProxyId> proxies = *rel.proxies;
+  const std::vector<TaskId> tasks = *rel.tasks;
+  {
+    Record r;
+    r.kind = RecordKind::kFiring;
+    r.instance = id;
+    r.plan = s.plan;
+    r.element = transition;
+    for (ProxyId p : proxies) r.added.push_back(Token::of_proxy(p));
+    for (TaskId t : tasks) r.added.push_back(Token::of_task(t));
+    record(std::move(r));
+  }
+
+  // Algorithm 2, lines 3-14: which tokens leave which input place, which enter which output place.
+  const std::size_t n_in = ts.in_places.size();
+  std::vector<std::vector<char>> remove(n_in);
+  std::vector<std::vector<Token>> smt(n_in);
+  for (std::size_t k = 0; k < n_in; ++k) {
+    remove[k].assign(s.places[static_cast<std::size_t>(ts.in_places[k])].tokens.size(), 0);
+    smt[k] = returned_tokens(s, ts.in_places[k]);
+  }
+  std::vector<std::vector<Token>> adds(ts.out_edges.size());
+  for (std::size_t e = 0; e < ts.out_edges.size(); ++e) {
+    for (const OutRequirement& r : ts.out_edges[e].requirements) {
+      std::vector<Token>& out = adds[e];
+      if (r.action == OutAction::kAdd && !r.all &&
+          (r.criterion == Criterion::kGeneric || r.criterion == Criterion::kSpecificTask)) {
+        // Mint n new tokens.
+        const Token t = r.criterion == Criterion::kGeneric
+                            ? Token::generic()
+                            : Token::of_task(s.tasks[static_cast<std::size_t>(r.task_index)]);
+        out.insert(out.end(), static_cast<std::size_t>(r.count), t);
+        continue;
+      }
+      int left = r.all ? -1 : r.count;
+      for (std::size_t k = 0; k < n_in && left != 0; ++k) {
+        const auto& placed = s.places[static_cast<std::size_t>(ts.in_places[k])].tokens;
+        std::vector<Token> pool = smt[k];
+        for (std::size_t i = 0; i < placed.size() && left != 0; ++i) {
+          const Token& tok = placed[i].token;
+          const bool moved = r.action != OutAction::kAdd && remove[k][i];
+          if (moved) continue;
+          const bool match = r.criterion == Criterion::kSubMissionToken
+                                 ? take_from(pool, tok)
+                                 : token_matches(s, tok, r.criterion, r.task_index, proxies, tasks);
+          if (!match) continue;
+          if (r.action != OutAction::kAdd) remove[k][i] = 1;
+          if (r.action != OutAction::kConsume) out.push_back(tok);
+          if (left > 0) --left;
+        }
+      }
+    }
+  }
+  // Leave the input places first, so no place ever holds a token twice during a firing.
+  for (std::size_t k = 0; k < n_in; ++k) {
+    if (std::find(remove[k].begin(), remove[k].end(), 1) != remove[k].end()) {
+      remove_tokens(id, ts.in_places[k], remove[k]);
+    }
+  }
+  // Lines 21-28: reset completion of sub-missions on the input places and t's received events.
+  InstanceState& s2 = inst(id);
+  for (int p : ts.in_places) {
+    std::vector<InstanceId> finished;
+    for (const ChildRef& c : s2.children) {
+      if (c.place != p) continue;
+      InstanceState& child = inst(c.child);
+      if (child.mode == SubMissionMode::kStatic) {
+        child.complete = false;
+        child.returned.clear();
+      } else if (child.status == InstanceStatus::kCompleted) {
+        finished.push_back(c.child);
+      }
+    }
+    for (InstanceId f : finished) {
+      retire(f);
+      std::erase_if(inst(id).children, [&](const ChildRef& c) { return c.child == f; });
+    }
+  }
+  for (SlotState& st : inst(id).slots[static_cast<std::size_t>(transition)]) st = SlotState{};
+  // Lines 15-17: enter the output places (Algorithm 3), in edge order.
+  for (std::size_t e = 0; e < ts.out_edges.size(); ++e) {
+    if (!adds[e].empty()) enter_place(id, ts.out_edges[e].place, std::move(adds[e]));
+  }
+  // Lines 29-43: transitions that may have become enabled.
+  for (int p : ts.in_places) add_candidates(id, pm.places[static_cast<std::size_t>(p)].out_transitions);
+}
+
+void Runtime::remove_tokens(InstanceId id, int place, const std::vector<char>& remove) {
+  InstanceState& s = inst(id);
+  const PlanModel& pm = plan_of(s);
+  const PlaceSpec& spec = pm.places[static_cast<std::size_t>(place)];
+  PlaceState& ps = s.places[static_cast<std::size_t>(place)];
+  Record r;
+  r.kind = RecordKind::kMarking;
+  r.instance = id;
+  r.plan = s.plan;
+  r.element = place;
+  std::vector<PlacedToken> kept;
+  kept.reserve(ps.tokens.size());
+  for (std::size_t i = 0; i < ps.tokens.size(); ++i) {
+    if (!remove[i]) {
+      kept.push_back(ps.tokens[i]);
+      continue;
+    }
+    r.removed.push_back(ps.tokens[i].token);
+    for (PlaceEntry& e : ps.entries) {
+      if (e.id == ps.tokens[i].entry) {
+        --e.count;
+        break;
+      }
+    }
+  }
+  ps.tokens = std::move(kept);
+  // Output events whose tokens have all left stop matching.
+  std::erase_if(ps.entries, [&](const PlaceEntry& e) {
+    if (e.count > 0) return false;
+    for (OutputId o : e.outputs) state_.outputs.erase(o);
+    return true;
+  });
+  const std::vector<Token> removed = r.removed;
+  record(std::move(r));
+  // Per-proxy barriers forget proxies that are no longer on the transition's input places.
+  for (int t : spec.out_transitions) {
+    const TransitionSpec& ts = pm.transitions[static_cast<std::size_t>(t)];
+    for (std::size_t i = 0; i < ts.inputs.size(); ++i) {
+      if (!ts.inputs[i].blocking) continue;
+      auto& barrier = s.slots[static_cast<std::size_t>(t)][i].proxies;
+      std::erase_if(barrier, [&](ProxyId p) {
+        for (int q : ts.in_places) {
+          for (const PlacedToken& pt : s.places[static_cast<std::size_t>(q)].tokens) {
+            if (pt.token.kind == TokenKind::kProxy && pt.token.proxy == p) return false;
+          }
+        }
+        return true;
+      });
+    }
+  }
+  if (ps.tokens.empty()) {
+    for (int t : spec.out_transitions) {
+      const TransitionSpec& ts = pm.transitions[static_cast<std::size_t>(t)];
+      const bool all_empty = std::all_of(ts.in_places.begin(), ts.in_places.end(), [&](int q) {
+        return s.places[static_cast<std::size_t>(q)].tokens.empty();
+      });
+      if (all_empty) disarm(id, t);
+    }
+    // A dynamic sub-mission whose boats have all left its place has nobody left to run.
+    for (const ChildRef& c : s.children) {
+      if (c.place == place && inst(c.child).mode == SubMissionMode::kDynamic) {
+        stop_instance(c.child, InstanceStatus::kAborted);
+      }
+    }
+  }
+  add_candidates(id, spec.out_transitions);
+}
+
+void Runtime::arm(InstanceId id, int transition) {
+  InstanceState& s = inst(id);
+  if (s.armed[static_cast<std::size_t>(transition)]) return;
+  s.armed[static_cast<std::size_t>(transition)] = 1;
+  const TransitionSpec& ts = plan_of(s).transitions[static_cast<std::size_t>(transition)];
+  for (std::size_t i = 0; i < ts.inputs.size(); ++i) {
+    state_.armed_by_class[static_cast<std::size_t>(ts.inputs[i].class_id)].insert(
+        SlotKey{id, transition, static_cast<int>(i)});
+  }
+}
+
+void Runtime::disarm(InstanceId id, int transition) {
+  InstanceState& s = inst(id);
+  if (!s.armed[static_cast<std::size_t>(transition)]) return;
+  s.armed[static_cast<std::size_t>(transition)] = 0;
+  const TransitionSpec& ts = plan_of(s).transitions[static_cast<std::size_t>(transition)];
+  for (std::size_t i = 0; i < ts.inputs.size(); ++i) {
+    state_.armed_by_class[static_cast<std::size_t>(ts.inputs[i].class_id)].erase(
+        SlotKey{id, transition, static_cast<int>(i)});
+    s.slots[static_cast<std::size_t>(transition)][i] = SlotState{};
+  }
+}
+
+void Runtime::enter_place(InstanceId id, int place, std::vector<Token> tokens) {
+  InstanceState& s = inst(id);
+  if (s.status != InstanceStatus::kRunning || tokens.empty()) return;
+  const PlanModel& pm = plan_of(s);
+  const PlaceSpec& spec = pm.places[static_cast<std::size_t>(place)];
+  PlaceState& ps = s.places[static_cast<std::size_t>(place)];
+  const bool was_empty = ps.tokens.empty();
+  PlaceEntry entry;
+  entry.id = state_.next_entry++;
+  entry.count = static_cast<int>(tokens.size());
+  for (const Token& t : tokens) ps.tokens.push_back(PlacedToken{t, entry.id});
+  ps.entries.push_back(std::move(entry));
+  const std::size_t entry_index = ps.entries.size() - 1;
+  {
+    Record r;
+    r.kind = RecordKind::kMarking;
+    r.instance = id;
+    r.plan = s.plan;
+    r.element = place;
+    r.added = tokens;
+    record(std::move(r));
+  }
+  if (was_empty) {
+    for (int t : spec.out_transitions) arm(id, t);
+  }
+  add_candidates(id, spec.out_transitions);
+  // Algorithm 3: output events, then sub-missions, then the end of the plan.
+  for (const OutputEventSpec& oe : spec.outputs) {
+    emit(id, place, oe, tokens, ps.entries[entry_index]);
+  }
+  for (std::size_t k = 0; k < spec.submissions.size(); ++k) {
+    const SubMissionSpec& sm = spec.submissions[k];
+    const PlanModel& child_plan = library_->plans[static_cast<std::size_t>(sm.plan)];
+    InstanceId child = 0;
+    if (sm.mode == SubMissionMode::kDynamic) {
+      child = create_instance(sm.plan, id, place, static_cast<int>(k), sm.mode);
+      inst(id).children.push_back(ChildRef{place, static_cast<int>(k), child});
+    } else {
+      for (const ChildRef& c : inst(id).children) {
+        if (c.place == place && c.submission == static_cast<int>(k)) child = c.child;
+      }
+    }
+    if (child != 0) enter_place(child, child_plan.start_place, tokens);
+  }
+  if (spec.is_end) finish_instance(id, tokens);
+}
+
+void Runtime::emit(InstanceId id, int place, const OutputEventSpec& spec,
+                   const std::vector<Token>& tokens, PlaceEntry& entry) {
+  InstanceState& s = inst(id);
+  const PlanModel& pm = plan_of(s);
+  const EventClass& ec = library_->catalogue->at(spec.class_id);
+  auto ev = std::make_shared<OutputEvent>();
+  ev->id = state_.next_output++;
+  ev->class_id = spec.class_id;
+  ev->class_name = ec.name;
+  ev->instance = id;
+  ev->root = s.root;
+  ev->plan = pm.name;
+  ev->place = pm.places[static_cast<std::size_t>(place)].name;
+  ev->time_s = state_.now_s;
+  ev->tokens = tokens;
+  ev->markup = spec.markup;
+  for (const FieldBinding& b : spec.fields) {
+    OutputField f;
+    f.name = b.field;
+    switch (b.kind) {
+      case FieldBinding::Kind::kConstant: f.value = b.constant; break;
+      case FieldBinding::Kind::kVariable: f.value = var_slot(s, b.variable); break;
+      case FieldBinding::Kind::kOperator:
+        f.operator_supplied = true;
+        f.prompt = b.prompt;
+        break;
+    }
+    ev->fields.push_back(std::move(f));
+  }
+  state_.outputs[ev->id] = OutputInfo{id, place};
+  entry.outputs.push_back(ev->id);
+  {
+    Record r;
+    r.kind = RecordKind::kOutput;
+    r.instance = id;
+    r.plan = s.plan;
+    r.element = place;
+    r.output = ev;
+    record(std::move(r));
+  }
+  switch (ec.builtin) {
+    case Builtin::kStartTimer:
+      if (!replaying_) {
+        const OutputField* d = ev->field("duration_s");
+        const OutputField* n = ev->field("name");
+        Timer tm;
+        tm.due_s = state_.now_s + (d && d->value ? std::max(0.0, d->value->as_double()) : 0.0);
+        tm.seq = state_.next_timer++;
+        tm.cause = ev->id;
+        tm.instance = id;
+        tm.name = n && n->value ? n->value->as_string() : "";
+        auto pos = std::upper_bound(state_.timers.begin(), state_.timers.end(), tm,
+                                    [](const Timer& a, const Timer& b) {
+                                      return a.due_s < b.due_s || (a.due_s == b.due_s && a.seq < b.seq);
+                                    });
+        state_.timers.insert(pos, std::move(tm));
+      }
+      break;
+    case Builtin::kAbortMission:
+    case Builtin::kCompleteMission: commands_.emplace_back(ec.builtin, id); break;
+    case Builtin::kNone: break;
+  }
+  for (const OutputHandler& h : handlers_[static_cast<std::size_t>(spec.class_id)]) h(*ev);
+}
+
+void Runtime::finish_instance(InstanceId id, const std::vector<Token>& tokens) {
+  InstanceState& s = inst(id);
+  if (s.parent == 0) {
+    stop_instance(id, InstanceStatus::kCompleted);
+    return;
+  }
+  s.complete = true;
+  s.returned.insert(s.returned.end(), tokens.begin(), tokens.end());
+  const InstanceId parent = s.parent;
+  const int parent_place = s.parent_place;
+  if (s.mode == SubMissionMode::kDynamic) {
+    stop_instance(id, InstanceStatus::kCompleted);
+  } else {
+    Record r;
+    r.kind = RecordKind::kPlanState;
+    r.instance = id;
+    r.plan = s.plan;
+    r.count = static_cast<int>(parent);
+    r.text = "complete";
+    record(std::move(r));
+  }
+  const InstanceState& p = inst(parent);
+  add_candidates(parent, plan_of(p).places[static_cast<std::size_t>(parent_place)].out_transitions);
+}
+
+const OutputField* OutputEvent::field(const std::string& name) const {
+  for (const OutputField& f : fields) {
+    if (f.name == name) return &f;
+  }
+  return nullptr;
+}
+
+}  // namespace flotilla::spn

@@ -1,0 +1,682 @@
+// Plan file parsing: YAML -> PlanModel for the root plan and its included sub-missions; name
+// resolution, type checks and derived indices. Structural checks live in plan_validator.cc.
+#include "engine/spn/plan_loader.h"
+
+#include <set>
+
+#include "engine/core/file_io.h"
+#include "engine/core/yaml_reader.h"
+
+namespace flotilla::spn {
+namespace {
+
+using Entry = std::pair<YamlValue, YamlValue>;
+
+std::vector<Entry> map_entries(const YamlValue& v, DiagnosticSink& sink, const std::string& what) {
+  std::vector<Entry> out;
+  if (v.is_null()) return out;
+  if (!v.is_map()) {
+    sink.error(v.where(), what + " must be a mapping");
+    return out;
+  }
+  auto path = std::make_shared<const std::string>(v.path());
+  for (auto it = v.node().begin(); it != v.node().end(); ++it) {
+    out.emplace_back(YamlValue(it->first, path), YamlValue(it->second, path));
+  }
+  return out;
+}
+
+std::string scalar_or_empty(const YamlValue& v) { return v.is_scalar() ? v.node().Scalar() : ""; }
+
+class Loader {
+ public:
+  Loader(std::shared_ptr<const EventCatalogue> catalogue, DiagnosticSink& sink,
+         const LoadOptions& options)
+      : catalogue_(std::move(catalogue)), sink_(sink), options_(options) {
+    library_ = std::make_shared<PlanLibrary>();
+    library_->catalogue = catalogue_;
+    if (!options_.read_file) options_.read_file = [](const std::string& p) { return read_file(p); };
+  }
+
+  std::shared_ptr<const PlanLibrary> run(const std::optional<std::string>& text,
+                                         const std::string& path) {
+    const std::size_t errors_before = error_count();
+    if (text) {
+      load_text(*text, path);
+    } else {
+      load_file(path, SourceLocation{path, 0, 0});
+    }
+    if (error_count() == errors_before) check_sub_mission_variables();
+    if (error_count() == errors_before) {
+      for (std::size_t i = 0; i < library_->plans.size(); ++i) {
+        validate_plan(*library_, static_cast<int>(i), sink_);
+      }
+    }
+    if (error_count() != errors_before) return nullptr;
+    return library_;
+  }
+
+ private:
+  std::size_t error_count() const {
+    std::size_t n = 0;
+    for (const Diagnostic& d : sink_.diagnostics()) n += d.severity == Severity::kError;
+    return n;
+  }
+
+  // Returns the plan index, or -1 when it could not be read.
+  int load_file(const std::string& path, const SourceLocation& from) {
+    if (auto it = loaded_.find(path); it != loaded_.end()) return it->second;
+    if (std::find(stack_.begin(), stack_.end(), path) != stack_.end()) {
+      sink_.error(from, "sub-mission '" + path + "' includes itself (cycle: " + cycle_text(path) + ")");
+      return -1;
+    }
+    if (static_cast<int>(stack_.size()) >= options_.max_include_depth) {
+      sink_.error(from, "sub-missions nested deeper than " +
+                            std::to_string(options_.max_include_depth) + " plans");
+      return -1;
+    }
+    auto text = options_.read_file(path);
+    if (!text) {
+      sink_.error(from, "cannot read plan file '" + path + "'");
+      return -1;
+    }
+    return load_text(*text, path);
+  }
+
+  std::string cycle_text(const std::string& path) const {
+    std::string s;
+    bool on = false;
+    for (const std::string& p : stack_) {
+      if (p == path) on = true;
+      if (on) s += p + " -> ";
+    }
+    return s + path;
+  }
+
+  int load_text(const std::string& text, const std::string& path) {
+    std::optional<YamlValue> root;
+    try {
+      root.emplace(load_yaml_text(text, path));
+    } catch (const LoadError& e) {
+      for (const Diagnostic& d : e.diagnostics()) sink_.add(d);
+      return -1;
+    }
+    const int index = static_cast<int>(library_->plans.size());
+    library_->plans.emplace_back();
+    loaded_[path] = index;
+    stack_.push_back(path);
+    PlanModel model = parse_plan(*root, path);
+    stack_.pop_back();
+    library_->plans[static_cast<std::size_t>(index)] = std::move(model);
+    return index;
+  }
+
+  PlanModel parse_plan(const YamlValue& root, const std::string& path) {
+    PlanModel plan;
+    plan.path = path;
+    MapReader m(root, sink_, "plan");
+    if (!m.ok()) return plan;
+    YamlValue version = m.required("flotilla_plan");
+    if (version.defined()) {
+      if (auto v = version.as_int(sink_, "flotilla_plan (format version)")) {
+        if (*v != kPlanFormatVersion) {
+          sink_.error(version.where(), "unsupported plan format version " + std::to_string(*v) +
+                                           " (this build reads version " +
+                                           std::to_string(kPlanFormatVersion) + ")");
+        }
+      }
+    }
+    plan.name = m.required_string("name").value_or("");
+    plan.description = m.optional_string("description", "");
+    parse_tasks(m.get("tasks"), plan);
+    parse_variables(m.get("variables"), plan);
+    YamlValue places = m.required("places");
+    if (places.defined()) {
+      for (const YamlValue& p : places.elements(sink_, "places")) parse_place(p, plan);
+    }
+    YamlValue transitions = m.get("transitions");
+    if (transitions.defined() && !transitions.is_null()) {
+      for (const YamlValue& t : transitions.elements(sink_, "transitions")) parse_transition(t, plan);
+    }
+    YamlValue join = m.get("join_place");
+    if (join.defined()) {
+      if (auto name = join.as_string(sink_, "join_place")) {
+        plan.join_place = resolve_place(plan, *name, join.where());
+      }
+    }
+    m.finish();
+    derive_indices(plan);
+    return plan;
+  }
+
+  void parse_tasks(const YamlValue& v, PlanModel& plan) {
+    if (!v.defined() || v.is_null()) return;
+    for (const YamlValue& t : v.elements(sink_, "tasks")) {
+      auto name = t.as_string(sink_, "task name");
+      if (!name) continue;
+      if (std::find(plan.tasks.begin(), plan.tasks.end(), *name) != plan.tasks.end()) {
+        sink_.error(t.where(), "duplicate task '" + *name + "'");
+        continue;
+      }
+      plan.tasks.push_back(*name);
+    }
+  }
+
+  void parse_variables(const YamlValue& v, PlanModel& plan) {
+    if (!v.defined()) return;
+    for (auto& [key, value] : map_entries(v, sink_, "variables")) {
+      VariableSpec var;
+      var.name = scalar_or_empty(key);
+      var.where = key.where();
+      if (var.name.empty()) {
+        sink_.error(key.where(), "variable names must be plain words");
+        continue;
+      }
+      if (plan.find_variable(var.name) >= 0) {
+        sink_.error(key.where(), "duplicate variable '" + var.name + "'");
+        continue;
+      }
+      // (YAML::Node assignment writes into the document, so nodes are only ever constructed.)
+      std::optional<MapReader> vm;
+      if (value.is_map()) vm.emplace(value, sink_, "variable '" + var.name + "'");
+      const YamlValue type_node = vm ? vm->required("type") : value;
+      const YamlValue scope_node = vm ? vm->get("scope") : YamlValue();
+      const YamlValue initial_node = vm ? vm->get("initial") : YamlValue();
+      if (vm) vm->finish();
+      if (!type_node.defined()) continue;
+      auto type_text = type_node.as_string(sink_, "type of variable '" + var.name + "'");
+      if (!type_text) continue;
+      auto type = parse_type_name(*type_text);
+      if (!type) {
+        sink_.error(type_node.where(), "unknown variable type '" + *type_text + "'",
+                    hint_for(*type_text, all_type_names()));
+        continue;
+      }
+      var.type = *type;
+      if (scope_node.defined()) {
+        const std::string s = scalar_or_empty(scope_node);
+        if (s == "local") var.scope = VariableScope::kLocal;
+        else if (s == "inherited") var.scope = VariableScope::kInherited;
+        else if (s == "global") var.scope = VariableScope::kGlobal;
+        else {
+          sink_.error(scope_node.where(), "unknown variable scope '" + s + "'",
+                      "scopes are local, inherited and global");
+          continue;
+        }
+      }
+      if (initial_node.defined()) {
+        if (var.scope == VariableScope::kInherited) {
+          sink_.error(initial_node.where(),
+                      "inherited variable '" + var.name + "' takes its value from the parent plan "
+                      "and cannot have an initial value");
+          continue;
+        }
+        var.initial = parse_constant(initial_node, var.type, sink_,
+                                     "initial value of variable '" + var.name + "'");
+      }
+      if (var.scope == VariableScope::kGlobal) add_global(var);
+      plan.variables.push_back(std::move(var));
+    }
+  }
+
+  void add_global(const VariableSpec& var) {
+    for (const VariableSpec& g : library_->globals) {
+      if (g.name != var.name) continue;
+      if (g.type != var.type) {
+        sink_.error(var.where, "global variable '" + var.name + "' has type " + type_name(var.type) +
+                                   " here but " + type_name(g.type) + " at " + g.where.path + ":" +
+                                   std::to_string(g.where.line));
+      }
+      return;
+    }
+    auto& globals = library_->globals;
+    auto pos = std::lower_bound(globals.begin(), globals.end(), var,
+                                [](const VariableSpec& a, const VariableSpec& b) { return a.name < b.name; });
+    globals.insert(pos, var);
+  }
+
+  static std::string hint_for(const std::string& word, const std::vector<std::string>& candidates) {
+    const std::string m = closest_match(word, candidates);
+    return m.empty() ? "" : "did you mean '" + m + "'?";
+  }
+
+  ClassId resolve_class(const YamlValue& node, EventDirection want) {
+    auto name = node.as_string(sink_, "event class");
+    if (!name) return -1;
+    const ClassId id = catalogue_->find(*name);
+    if (id < 0) {
+      sink_.error(node.where(), "unknown event class '" + *name + "'",
+                  hint_for(*name, catalogue_->names(want)));
+      return -1;
+    }
+    if (catalogue_->at(id).direction != want) {
+      sink_.error(node.where(),
+                  want == EventDirection::kOutput
+                      ? "'" + *name + "' is an input event; places send output events"
+                      : "'" + *name + "' is an output event; transitions wait for input events");
+      return -1;
+    }
+    return id;
+  }
+
+  std::optional<Markup> parse_markup(const YamlValue& v) {
+    Markup mk;
+    if (!v.defined()) return mk;
+    MapReader m(v, sink_, "markup");
+    if (!m.ok()) return std::nullopt;
+    bool good = true;
+    YamlValue rp = m.get("relevant_proxy");
+    if (rp.defined()) {
+      const std::string s = scalar_or_empty(rp);
+      if (s == "none") mk.relevant_proxy = ProxyDisplay::kNone;
+      else if (s == "relevant") mk.relevant_proxy = ProxyDisplay::kRelevant;
+      else if (s == "all") mk.relevant_proxy = ProxyDisplay::kAll;
+      else {
+        sink_.error(rp.where(), "markup relevant_proxy must be none, relevant or all");
+        good = false;
+      }
+    }
+    mk.priority = static_cast<int>(m.optional_int("priority", 0));
+    YamlValue tr = m.get("trigger");
+    if (tr.defined()) {
+      const std::string s = scalar_or_empty(tr);
+      if (s == "never") mk.trigger = InitiativeTrigger::kNever;
+      else if (s == "timeout") mk.trigger = InitiativeTrigger::kTimeout;
+      else if (s == "immediately") mk.trigger = InitiativeTrigger::kImmediately;
+      else {
+        sink_.error(tr.where(), "markup trigger must be never, timeout or immediately");
+        good = false;
+      }
+    }
+    YamlValue to = m.get("timeout_s");
+    if (to.defined()) {
+      if (auto t = to.as_double(sink_, "markup timeout_s")) mk.timeout_s = *t;
+    }
+    if (mk.trigger == InitiativeTrigger::kTimeout && !(mk.timeout_s > 0.0)) {
+      sink_.error(v.where(), "markup trigger 'timeout' needs timeout_s > 0");
+      good = false;
+    }
+    m.finish();
+    if (!good) return std::nullopt;
+    return mk;
+  }
+
+  void parse_output(const YamlValue& v, PlanModel& plan, PlaceSpec& place) {
+    OutputEventSpec out;
+    out.where = v.where();
+    std::optional<MapReader> m;
+    if (v.is_map()) m.emplace(v, sink_, "output event");
+    const YamlValue class_node = m ? m->required("event") : v;
+    const YamlValue fields = m ? m->get("fields") : YamlValue();
+    const YamlValue markup = m ? m->get("markup") : YamlValue();
+    if (m) m->finish();
+    if (!class_node.defined()) return;
+    out.class_id = resolve_class(class_node, EventDirection::kOutput);
+    if (out.class_id < 0) return;
+    const EventClass& ec = catalogue_->at(out.class_id);
+    if (auto mk = parse_markup(markup)) out.markup = *mk;
+    if (fields.defined()) {
+      for (auto& [key, value] : map_entries(fields, sink_, "fields of " + ec.name)) {
+        const std::string fname = scalar_or_empty(key);
+        const FieldSpec* fs = ec.field(fname);
+        if (!fs) {
+          std::vector<std::string> names;
+          for (const FieldSpec& f : ec.fields) names.push_back(f.name);
+          sink_.error(key.where(), ec.name + " has no field '" + fname + "'", hint_for(fname, names));
+          continue;
+        }
+        FieldBinding b;
+        b.field = fname;
+        const std::string text = scalar_or_empty(value);
+        if (value.is_map()) {
+          MapReader om(value, sink_, "field '" + fname + "'");
+          b.kind = FieldBinding::Kind::kOperator;
+          b.prompt = om.required_string("operator").value_or("");
+          om.finish();
+        } else if (value.is_scalar() && !text.empty() && text[0] == '$') {
+          b.kind = FieldBinding::Kind::kVariable;
+          b.variable = resolve_variable(plan, text.substr(1), value.where());
+          if (b.variable < 0) continue;
+          const VariableSpec& var = plan.variables[static_cast<std::size_t>(b.variable)];
+          if (var.type != fs->type) {
+            sink_.error(value.where(), "field '" + fname + "' of " + ec.name + " has type " +
+                                           type_name(fs->type) + " but variable '" + var.name +
+                                           "' has type " + type_name(var.type));
+            continue;
+          }
+        } else {
+          b.constant = parse_constant(value, fs->type, sink_, "field '" + fname + "' of " + ec.name);
+          if (!b.constant) continue;
+        }
+        out.fields.push_back(std::move(b));
+      }
+    }
+    place.outputs.push_back(std::move(out));
+  }
+
+  int resolve_variable(const PlanModel& plan, const std::string& name, const SourceLocation& at) {
+    const int idx = plan.find_variable(name);
+    if (idx < 0) {
+      std::vector<std::string> names;
+      for (const VariableSpec& var : plan.variables) names.push_back(var.name);
+      sink_.error(at, "unknown variable '" + name + "'", hint_for(name, names));
+    }
+    return idx;
+  }
+
+  void parse_submission(const YamlValue& v, PlaceSpec& place) {
+    SubMissionSpec sm;
+    sm.where = v.where();
+    std::optional<MapReader> m;
+    if (v.is_map()) m.emplace(v, sink_, "sub-mission");
+    const YamlValue plan_node = m ? m->required("plan") : v;
+    const YamlValue mode_node = m ? m->get("mode") : YamlValue();
+    if (m) m->finish();
+    if (!plan_node.defined()) return;
+    auto rel = plan_node.as_string(sink_, "sub-mission plan path");
+    if (!rel) return;
+    sm.path = *rel;
+    if (mode_node.defined()) {
+      const std::string s = scalar_or_empty(mode_node);
+      if (s == "dynamic") sm.mode = SubMissionMode::kDynamic;
+      else if (s == "static") sm.mode = SubMissionMode::kStatic;
+      else {
+        sink_.error(mode_node.where(), "sub-mission mode must be dynamic or static, got '" + s + "'");
+        return;
+      }
+    }
+    const std::string resolved = resolve_relative(plan_node.path(), *rel);
+    sm.plan = load_file(resolved, plan_node.where());
+    if (sm.plan < 0) return;
+    place.submissions.push_back(sm);
+  }
+
+  void parse_place(const YamlValue& v, PlanModel& plan) {
+    MapReader m(v, sink_, "place");
+    if (!m.ok()) return;
+    PlaceSpec place;
+    place.where = v.where();
+    YamlValue name = m.required("name");
+    if (name.defined()) {
+      place.name = name.as_string(sink_, "place name").value_or("");
+      if (!place.name.empty() && plan.find_place(place.name) >= 0) {
+        sink_.error(name.where(), "duplicate place '" + place.name + "'");
+      }
+    }
+    place.is_start = m.optional_bool("start", false);
+    place.is_end = m.optional_bool("end", false);
+    YamlValue outputs = m.get("outputs");
+    if (outputs.defined() && !outputs.is_null()) {
+      for (const YamlValue& o : outputs.elements(sink_, "outputs")) parse_output(o, plan, place);
+    }
+    YamlValue subs = m.get("submissions");
+    if (subs.defined() && !subs.is_null()) {
+      for (const YamlValue& s : subs.elements(sink_, "submissions")) parse_submission(s, place);
+    }
+    YamlValue suppress = m.get("suppress");
+    if (suppress.defined()) {
+      const std::vector<std::string> ids = {kWarnUnreachable, kWarnNoEndPath, kWarnNoBatteryHandling};
+      for (const YamlValue& s : suppress.elements(sink_, "suppress")) {
+        auto id = s.as_string(sink_, "warning id");
+        if (!id) continue;
+        if (std::find(ids.begin(), ids.end(), *id) == ids.end()) {
+          sink_.error(s.where(), "unknown warning id '" + *id + "'", hint_for(*id, ids));
+          continue;
+        }
+        place.suppressed.push_back(*id);
+      }
+    }
+    m.finish();
+    plan.places.push_back(std::move(place));
+  }
+
+  int resolve_place(const PlanModel& plan, const std::string& name, const SourceLocation& at) {
+    const int idx = plan.find_place(name);
+    if (idx < 0) {
+      std::vector<std::string> names;
+      for (const PlaceSpec& p : plan.places) names.push_back(p.name);
+      sink_.error(at, "unknown place '" + name + "'", hint_for(name, names));
+    }
+    return idx;
+  }
+
+  void parse_input(const YamlValue& v, PlanModel& plan, TransitionSpec& t) {
+    InputEventSpec in;
+    in.where_loc = v.where();
+    std::optional<MapReader> m;
+    if (v.is_map()) m.emplace(v, sink_, "input event");
+    const YamlValue class_node = m ? m->required("event") : v;
+    if (m) in.blocking = m->optional_bool("blocking", false);
+    const YamlValue writes = m ? m->get("writes") : YamlValue();
+    const YamlValue where = m ? m->get("where") : YamlValue();
+    const YamlValue markup = m ? m->get("markup") : YamlValue();
+    if (m) m->finish();
+    if (!class_node.defined()) return;
+    in.class_id = resolve_class(class_node, EventDirection::kInput);
+    if (in.class_id < 0) return;
+    const EventClass& ec = catalogue_->at(in.class_id);
+    if (auto mk = parse_markup(markup)) in.markup = *mk;
+    std::vector<std::string> field_names;
+    for (const FieldSpec& f : ec.fields) field_names.push_back(f.name);
+    if (writes.defined()) {
+      for (auto& [key, value] : map_entries(writes, sink_, "writes")) {
+        const std::string fname = scalar_or_empty(key);
+        const FieldSpec* fs = ec.field(fname);
+        if (!fs) {
+          sink_.error(key.where(), ec.name + " has no field '" + fname + "'",
+                      hint_for(fname, field_names));
+          continue;
+        }
+        std::string vname = scalar_or_empty(value);
+        if (!vname.empty() && vname[0] == '$') vname = vname.substr(1);
+        const int var = resolve_variable(plan, vname, value.where());
+        if (var < 0) continue;
+        const VariableSpec& vs = plan.variables[static_cast<std::size_t>(var)];
+        if (vs.type != fs->type) {
+          sink_.error(value.where(), "field '" + fname + "' of " + ec.name + " has type " +
+                                         type_name(fs->type) + " but variable '" + vs.name +
+                                         "' has type " + type_name(vs.type));
+          continue;
+        }
+        in.writes.emplace_back(fname, var);
+      }
+    }
+    if (where.defined()) {
+      for (auto& [key, value] : map_entries(where, sink_, "where")) {
+        const std::string fname = scalar_or_empty(key);
+        const FieldSpec* fs = ec.field(fname);
+        if (!fs) {
+          sink_.error(key.where(), ec.name + " has no field '" + fname + "'",
+                      hint_for(fname, field_names));
+          continue;
+        }
+        if (fs->type != ValueType::kBool && fs->type != ValueType::kInt &&
+            fs->type != ValueType::kDouble && fs->type != ValueType::kString) {
+          sink_.error(key.where(), "field '" + fname + "' has type " + type_name(fs->type) +
+                                       "; where: compares only bool, int, double and string fields");
+          continue;
+        }
+        auto c = parse_constant(value, fs->type, sink_, "where " + fname);
+        if (c) in.where.emplace_back(fname, std::move(*c));
+      }
+    }
+    t.inputs.push_back(std::move(in));
+  }
+
+  std::vector<YamlValue> requirement_nodes(const YamlValue& v) {
+    if (!v.defined() || v.is_null()) return {};
+    if (v.is_sequence()) return v.elements(sink_, "requirements");
+    return {v};
+  }
+
+  void parse_transition(const YamlValue& v, PlanModel& plan) {
+    MapReader m(v, sink_, "transition");
+    if (!m.ok()) return;
+    TransitionSpec t;
+    t.where = v.where();
+    YamlValue name = m.required("name");
+    if (name.defined()) {
+      t.name = name.as_string(sink_, "transition name").value_or("");
+      if (!t.name.empty() && plan.find_transition(t.name) >= 0) {
+        sink_.error(name.where(), "duplicate transition '" + t.name + "'");
+      }
+    }
+    YamlValue inputs = m.get("inputs");
+    if (inputs.defined() && !inputs.is_null()) {
+      for (const YamlValue& i : inputs.elements(sink_, "inputs")) parse_input(i, plan, t);
+    }
+    YamlValue from = m.get("from");
+    if (from.defined()) {
+      for (auto& [key, value] : map_entries(from, sink_, "from")) {
+        InEdge e;
+        e.where = key.where();
+        e.place = resolve_place(plan, scalar_or_empty(key), key.where());
+        if (e.place < 0) continue;
+        if (std::any_of(t.in_edges.begin(), t.in_edges.end(),
+                        [&](const InEdge& o) { return o.place == e.place; })) {
+          sink_.error(key.where(), "place '" + scalar_or_empty(key) + "' appears twice in from:");
+          continue;
+        }
+        for (const YamlValue& r : requirement_nodes(value)) {
+          auto text = r.as_string(sink_, "requirement");
+          if (!text) continue;
+          InParse p = parse_in_requirement(*text);
+          if (!p.req) {
+            sink_.error(r.where(), p.error, p.hint);
+            continue;
+          }
+          if (p.req->criterion == Criterion::kSpecificTask) {
+            p.req->task_index = resolve_task(plan, p.req->task, r.where());
+            if (p.req->task_index < 0) continue;
+          }
+          if (p.req->op != InOp::kNone) e.requirements.push_back(*p.req);
+        }
+        t.in_edges.push_back(std::move(e));
+      }
+    }
+    YamlValue to = m.get("to");
+    if (to.defined()) {
+      for (auto& [key, value] : map_entries(to, sink_, "to")) {
+        OutEdge e;
+        e.where = key.where();
+        e.place = resolve_place(plan, scalar_or_empty(key), key.where());
+        if (e.place < 0) continue;
+        if (std::any_of(t.out_edges.begin(), t.out_edges.end(),
+                        [&](const OutEdge& o) { return o.place == e.place; })) {
+          sink_.error(key.where(), "place '" + scalar_or_empty(key) + "' appears twice in to:");
+          continue;
+        }
+        for (const YamlValue& r : requirement_nodes(value)) {
+          auto text = r.as_string(sink_, "requirement");
+          if (!text) continue;
+          OutParse p = parse_out_requirement(*text);
+          if (!p.req) {
+            sink_.error(r.where(), p.error, p.hint);
+            continue;
+          }
+          if (p.req->criterion == Criterion::kSpecificTask) {
+            p.req->task_index = resolve_task(plan, p.req->task, r.where());
+            if (p.req->task_index < 0) continue;
+          }
+          e.requirements.push_back(*p.req);
+        }
+        t.out_edges.push_back(std::move(e));
+      }
+    }
+    m.finish();
+    plan.transitions.push_back(std::move(t));
+  }
+
+  int resolve_task(const PlanModel& plan, const std::string& name, const SourceLocation& at) {
+    for (std::size_t i = 0; i < plan.tasks.size(); ++i) {
+      if (plan.tasks[i] == name) return static_cast<int>(i);
+    }
+    sink_.error(at, "unknown task '" + name + "'", hint_for(name, plan.tasks));
+    return -1;
+  }
+
+  static void derive_indices(PlanModel& plan) {
+    for (std::size_t ti = 0; ti < plan.transitions.size(); ++ti) {
+      TransitionSpec& t = plan.transitions[ti];
+      const int tid = static_cast<int>(ti);
+      for (const InEdge& e : t.in_edges) {
+        t.in_places.push_back(e.place);
+        plan.places[static_cast<std::size_t>(e.place)].out_transitions.push_back(tid);
+      }
+      for (const OutEdge& e : t.out_edges) {
+        t.out_places.push_back(e.place);
+        auto& in = plan.places[static_cast<std::size_t>(e.place)].in_transitions;
+        if (in.empty() || in.back() != tid) in.push_back(tid);
+      }
+    }
+    for (PlaceSpec& p : plan.places) {
+      for (int tid : p.out_transitions) {
+        const TransitionSpec& t = plan.transitions[static_cast<std::size_t>(tid)];
+        for (std::size_t s = 0; s < t.inputs.size(); ++s) {
+          p.reply_slots[t.inputs[s].class_id].emplace_back(tid, static_cast<int>(s));
+        }
+      }
+    }
+    for (std::size_t i = 0; i < plan.places.size(); ++i) {
+      if (plan.places[i].is_start && plan.start_place < 0) plan.start_place = static_cast<int>(i);
+      if (plan.places[i].is_end) plan.end_places.push_back(static_cast<int>(i));
+    }
+  }
+
+  // A sub-mission's inherited variables must exist in every parent that includes it, with the
+  // same type.
+  void check_sub_mission_variables() {
+    for (const PlanModel& parent : library_->plans) {
+      for (const PlaceSpec& place : parent.places) {
+        for (const SubMissionSpec& sm : place.submissions) {
+          const PlanModel& child = library_->plans[static_cast<std::size_t>(sm.plan)];
+          for (const VariableSpec& var : child.variables) {
+            if (var.scope != VariableScope::kInherited) continue;
+            const int pv = parent.find_variable(var.name);
+            if (pv < 0) {
+              sink_.error(sm.where, "sub-mission '" + sm.path + "' inherits variable '" + var.name +
+                                        "' but plan '" + parent.name + "' has no such variable");
+            } else if (parent.variables[static_cast<std::size_t>(pv)].type != var.type) {
+              sink_.error(sm.where, "sub-mission '" + sm.path + "' inherits variable '" + var.name +
+                                        "' as " + type_name(var.type) + " but plan '" + parent.name +
+                                        "' declares it " +
+                                        type_name(parent.variables[static_cast<std::size_t>(pv)].type));
+            }
+          }
+        }
+      }
+    }
+  }
+
+  std::shared_ptr<const EventCatalogue> catalogue_;
+  DiagnosticSink& sink_;
+  LoadOptions options_;
+  std::shared_ptr<PlanLibrary> library_;
+  std::map<std::string, int> loaded_;
+  std::vector<std::string> stack_;
+};
+
+}  // namespace
+
+std::shared_ptr<const PlanLibrary> load_plan(const std::string& path,
+                                             std::shared_ptr<const EventCatalogue> catalogue,
+                                             DiagnosticSink& sink, const LoadOptions& options) {
+  return Loader(std::move(catalogue), sink, options).run(std::nullopt, path);
+}
+
+std::shared_ptr<const PlanLibrary> load_plan_text(const std::string& text, const std::string& path,
+                                                  std::shared_ptr<const EventCatalogue> catalogue,
+                                                  DiagnosticSink& sink,
+                                                  const LoadOptions& options) {
+  return Loader(std::move(catalogue), sink, options).run(text, path);
+}
+
+std::shared_ptr<const PlanLibrary> load_plan_or_throw(
+    const std::string& path, std::shared_ptr<const EventCatalogue> catalogue) {
+  DiagnosticSink sink;
+  auto lib = load_plan(path, std::move(catalogue), sink);
+  sink.throw_if_errors();
+  return lib;
+}
+
+}  // namespace flotilla::spn
