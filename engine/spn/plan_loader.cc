@@ -65,11 +65,11 @@ class Loader {
 
   // Returns the plan index, or -1 when it could not be read.
   int load_file(const std::string& path, const SourceLocation& from) {
-    if (auto it = loaded_.find(path); it != loaded_.end()) return it->second;
     if (std::find(stack_.begin(), stack_.end(), path) != stack_.end()) {
       sink_.error(from, "sub-mission '" + path + "' includes itself (cycle: " + cycle_text(path) + ")");
       return -1;
     }
+    if (auto it = loaded_.find(path); it != loaded_.end()) return it->second;
     if (static_cast<int>(stack_.size()) >= options_.max_include_depth) {
       sink_.error(from, "sub-missions nested deeper than " +
                             std::to_string(options_.max_include_depth) + " plans");
@@ -420,7 +420,11 @@ class Loader {
         auto id = s.as_string(sink_, "warning id");
         if (!id) continue;
         if (std::find(ids.begin(), ids.end(), *id) == ids.end()) {
-          sink_.error(s.where(), "unknown warning id '" + *id + "'", hint_for(*id, ids));
+          const std::string close = hint_for(*id, ids);
+          sink_.error(s.where(), "unknown warning id '" + *id + "'",
+                      close.empty() ? "warning ids are unreachable, no_end_path and "
+                                      "no_battery_handling"
+                                    : close);
           continue;
         }
         place.suppressed.push_back(*id);
