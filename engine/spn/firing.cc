@@ -49,14 +49,20 @@ bool take_from(std::vector<Token>& pool, const Token& t) {
 
 }  // namespace
 
+void Runtime::add_candidate(InstanceId id, int transition) {
+  const TransitionKey key{id, transition};
+  auto it = std::lower_bound(candidates_.begin(), candidates_.end(), key);
+  if (it == candidates_.end() || *it != key) candidates_.insert(it, key);
+}
+
 void Runtime::add_candidates(InstanceId id, const std::vector<int>& transitions) {
-  for (int t : transitions) candidates_.insert(TransitionKey{id, t});
+  for (int t : transitions) add_candidate(id, t);
 }
 
 void Runtime::cascade() {
   int fired = 0;
   while (!candidates_.empty()) {
-    const TransitionKey key = *candidates_.begin();
+    const TransitionKey key = candidates_.front();
     candidates_.erase(candidates_.begin());
     const InstanceState& s = inst(key.instance);
     if (s.status != InstanceStatus::kRunning) continue;
@@ -213,7 +219,7 @@ void Runtime::fire(InstanceId id, int transition) {
   const Relevant rel(s.slots[static_cast<std::size_t>(transition)]);
   const std::vector<ProxyId> proxies = *rel.proxies;
   const std::vector<TaskId> tasks = *rel.tasks;
-  {
+  if (options_.record) {
     Record r;
     r.kind = RecordKind::kFiring;
     r.instance = id;
@@ -308,14 +314,13 @@ void Runtime::remove_tokens(InstanceId id, int place, const std::vector<char>& r
   r.instance = id;
   r.plan = s.plan;
   r.element = place;
-  std::vector<PlacedToken> kept;
-  kept.reserve(ps.tokens.size());
+  std::size_t kept = 0;
   for (std::size_t i = 0; i < ps.tokens.size(); ++i) {
     if (!remove[i]) {
-      kept.push_back(ps.tokens[i]);
+      ps.tokens[kept++] = ps.tokens[i];
       continue;
     }
-    r.removed.push_back(ps.tokens[i].token);
+    if (options_.record) r.removed.push_back(ps.tokens[i].token);
     for (PlaceEntry& e : ps.entries) {
       if (e.id == ps.tokens[i].entry) {
         --e.count;
@@ -323,14 +328,13 @@ void Runtime::remove_tokens(InstanceId id, int place, const std::vector<char>& r
       }
     }
   }
-  ps.tokens = std::move(kept);
+  ps.tokens.resize(kept);
   // Output events whose tokens have all left stop matching.
   std::erase_if(ps.entries, [&](const PlaceEntry& e) {
     if (e.count > 0) return false;
     for (OutputId o : e.outputs) state_.outputs.erase(o);
     return true;
   });
-  const std::vector<Token> removed = r.removed;
   record(std::move(r));
   // Per-proxy barriers forget proxies that are no longer on the transition's input places.
   for (int t : spec.out_transitions) {
@@ -402,7 +406,7 @@ void Runtime::enter_place(InstanceId id, int place, std::vector<Token> tokens) {
   for (const Token& t : tokens) ps.tokens.push_back(PlacedToken{t, entry.id});
   ps.entries.push_back(std::move(entry));
   const std::size_t entry_index = ps.entries.size() - 1;
-  {
+  if (options_.record) {
     Record r;
     r.kind = RecordKind::kMarking;
     r.instance = id;
@@ -467,7 +471,7 @@ void Runtime::emit(InstanceId id, int place, const OutputEventSpec& spec,
   }
   state_.outputs[ev->id] = OutputInfo{id, place};
   entry.outputs.push_back(ev->id);
-  {
+  if (options_.record) {
     Record r;
     r.kind = RecordKind::kOutput;
     r.instance = id;

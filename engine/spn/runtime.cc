@@ -471,7 +471,7 @@ void Runtime::receive(InstanceId id, int transition, int slot, const InputEvent&
     auto it = ev.fields.find(field);
     if (it != ev.fields.end()) var_slot(s, var) = it->second;
   }
-  candidates_.insert(TransitionKey{id, transition});
+  add_candidate(id, transition);
 }
 
 void Runtime::replay_event(const Record& received) {

@@ -141,6 +141,7 @@ class Runtime {
   void finish_instance(InstanceId id, const std::vector<Token>& tokens);
   void arm(InstanceId id, int transition);
   void disarm(InstanceId id, int transition);
+  void add_candidate(InstanceId id, int transition);
   void add_candidates(InstanceId id, const std::vector<int>& transitions);
 
   std::shared_ptr<const PlanLibrary> library_;
@@ -148,7 +149,7 @@ class Runtime {
   RuntimeState state_;
   std::vector<std::vector<OutputHandler>> handlers_;  // by ClassId
   std::vector<Record> records_;
-  std::set<TransitionKey> candidates_;                 // transitions to check, in firing order
+  std::vector<TransitionKey> candidates_;  // transitions to check, sorted: the firing order
   std::vector<std::pair<Builtin, InstanceId>> commands_;  // builtin mission commands to run
   bool busy_ = false;       // inside a handler or a cascade
   bool replaying_ = false;
