@@ -73,7 +73,7 @@ sim:
   fidelity: full        # 6-DOF hulls on buoyancy columns: the flagship model
   dt_s: 1/240
   seed: 2024
-  duration_s: 420
+  duration_s: 450
   control_rate_hz: 20
   record_rate_hz: 10
 
@@ -82,6 +82,6 @@ commands:
   - {boat: bravo, path: [L9, L2, L3, L10, L4, L5, L6, L11, L15, L28], speed_mps: 1.5, radius_m: 3}
   - {boat: charlie, path: [L22, L21, L20, L27, L26, L25, L19, L24, L29, L18], speed_mps: 1.5,
      radius_m: 3}
-  - {time_s: 330, boat: alpha, station_keep: dock, radius_m: 3}
-  - {time_s: 330, boat: bravo, station_keep: gather, radius_m: 3}
-  - {time_s: 330, boat: charlie, stop: true}
+  - {time_s: 360, boat: alpha, station_keep: dock, radius_m: 3}
+  - {time_s: 360, boat: bravo, station_keep: gather, radius_m: 3}
+  - {time_s: 360, boat: charlie, stop: true}

@@ -49,9 +49,9 @@ sim:
   record_rate_hz: 10
 
 commands:
-  - {boat: ferry, path: [[100, 16], [100, -16], [100, 16], [100, -16]], speed_mps: 1.5, radius_m: 2}
+  - {boat: ferry, path: [[100, 12], [100, -12], [100, 12], [100, -12]], speed_mps: 1.5, radius_m: 3}
   - {boat: surveyor, path: [[300, 12], east_gauge, [260, 12], mid_gauge, [120, 12], west_gauge,
                             [30, 12]], speed_mps: 1.6, radius_m: 3}
   - {boat: drifter, stop: true}
   - {time_s: 120, boat: drifter, station_keep: [160, -8], radius_m: 4}
-  - {time_s: 240, boat: ferry, station_keep: jetty, radius_m: 3}
+  - {time_s: 130, boat: ferry, station_keep: jetty, radius_m: 3}
