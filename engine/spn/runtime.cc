@@ -552,6 +552,44 @@ const Value& Runtime::variable(InstanceId id, const std::string& name) const {
   return inst(ref.owner).locals[static_cast<std::size_t>(ref.index)];
 }
 
+void Runtime::set_variable(InstanceId id, const std::string& name, Value value) {
+  require_idle("set_variable");
+  InstanceState& s = inst(instance(id).id);
+  const int v = plan_of(s).find_variable(name);
+  if (v < 0) throw std::invalid_argument("plan '" + plan_of(s).name + "' has no variable '" + name + "'");
+  Value& slot = var_slot(s, v);
+  if (slot.type() != value.type()) {
+    throw std::invalid_argument("variable '" + name + "' has type " + type_name(slot.type()) +
+                                ", got " + type_name(value.type()));
+  }
+  slot = std::move(value);
+}
+
+void Runtime::set_global(const std::string& name, Value value) {
+  require_idle("set_global");
+  const int g = library_->find_global(name);
+  if (g < 0) throw std::invalid_argument("no global variable '" + name + "'");
+  Value& slot = state_.globals[static_cast<std::size_t>(g)];
+  if (slot.type() != value.type()) {
+    throw std::invalid_argument("global '" + name + "' has type " + type_name(slot.type()) +
+                                ", got " + type_name(value.type()));
+  }
+  slot = std::move(value);
+}
+
+std::vector<Runtime::Listener> Runtime::listeners(const std::string& class_name) const {
+  std::vector<Listener> out;
+  const ClassId id = library_->catalogue->find(class_name);
+  if (id < 0) throw std::invalid_argument("unknown event class '" + class_name + "'");
+  for (const SlotKey& k : state_.armed_by_class[static_cast<std::size_t>(id)]) {
+    const InstanceState& s = inst(k.instance);
+    const TransitionSpec& t = plan_of(s).transitions[static_cast<std::size_t>(k.transition)];
+    out.push_back(Listener{k.instance, plan_of(s).name, t.name,
+                           t.inputs[static_cast<std::size_t>(k.slot)].where});
+  }
+  return out;
+}
+
 const Value& Runtime::global(const std::string& name) const {
   const int g = library_->find_global(name);
   if (g < 0) throw std::invalid_argument("no global variable '" + name + "'");

@@ -84,6 +84,21 @@ class Runtime {
   std::size_t live_outputs() const { return state_.outputs.size(); }  // matchable output events
   std::size_t queued_events() const { return state_.queue.size(); }
 
+  // Sets a variable of an instance (or a global) from C++, e.g. a station position the mission layer
+  // knows. std::invalid_argument for an unknown name or a value of another type.
+  void set_variable(InstanceId instance, const std::string& name, Value value);
+  void set_global(const std::string& name, Value value);
+
+  // The armed transitions that would hear an observation of `class_name` now (for a simulated
+  // operator: which named interrupts are offered), in matching order.
+  struct Listener {
+    InstanceId instance = 0;
+    std::string plan;
+    std::string transition;
+    std::vector<std::pair<std::string, Value>> where;  // the transition's field filters
+  };
+  std::vector<Listener> listeners(const std::string& class_name) const;
+
   // Snapshot / restore of the full state (handlers and records are not part of it).
   RuntimeState snapshot() const { return state_; }
   void restore(const RuntimeState& state);

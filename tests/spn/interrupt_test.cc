@@ -23,6 +23,20 @@ TEST_F(ClvInterrupts, ReadyToBeInterrupted) {
   EXPECT_EQ(h.marking(m, "alarm_ready"), "G");
   EXPECT_EQ(h.marking(m, "proxy_interrupt"), "G");
   EXPECT_EQ(h.count("ProxyInterrupt"), 1);
+  // A simulated operator can see which named interrupts the plan offers right now.
+  const auto offered = h.rt.listeners("OperatorInterruptReceived");
+  ASSERT_EQ(offered.size(), 1u);
+  EXPECT_EQ(offered[0].transition, "alarm");
+  EXPECT_EQ(offered[0].where.at(0).second, Value::string("manned_boat"));
+}
+
+TEST_F(ClvInterrupts, GlobalsSetFromTheMissionLayerReachTheSubMission) {
+  h.rt.set_global("safe_point", Value::point({7, 8}));
+  EXPECT_THROW(h.rt.set_global("safe_point", Value::real(1.0)), std::invalid_argument);
+  h.observe("OperatorInterruptReceived", {}, {{"name", Value::string("manned_boat")}}, m);
+  EXPECT_EQ(h.last("AssembleLocationRequest").field("center")->value, Value::point({7, 8}));
+  h.rt.set_variable(m, "locations", Value::points({{1, 1}}));
+  EXPECT_EQ(h.rt.variable(m, "locations"), Value::points({{1, 1}}));
 }
 
 TEST_F(ClvInterrupts, ProxyInterruptTakesOnlyTheRelevantBoat) {
