@@ -48,7 +48,8 @@ bool parse_marking(const std::vector<std::string>& specs, const spn::PlanModel& 
   for (const std::string& spec : specs) {
     const auto eq = spec.find('=');
     if (eq == std::string::npos) {
-      report_error("--marking '" + spec + "' must look like PLACE=TOKEN,TOKEN (e.g. start=G,boat0)");
+      report_error("--marking '" + spec +
+                   "' must look like PLACE=TOKEN,TOKEN (e.g. start=G,boat0)");
       return false;
     }
     const int place = plan.find_place(spec.substr(0, eq));

@@ -21,16 +21,18 @@ constexpr int kProxies = 1000;
 
 const std::string& bench_plan_text() {
   static const std::string text = [] {
-    std::string s = "flotilla_plan: 1\nname: bench\nplaces:\n  - {name: start, start: true}\n"
-                    "  - {name: idle}\n  - {name: end, end: true}\n";
+    std::string s =
+        "flotilla_plan: 1\nname: bench\nplaces:\n  - {name: start, start: true}\n"
+        "  - {name: idle}\n  - {name: end, end: true}\n";
     for (int i = 0; i < kLanes; ++i) {
       s += "  - {name: lane" + std::to_string(i) +
            ", suppress: [no_battery_handling], outputs: [ProxyExecutePath]}\n";
     }
-    s += "transitions:\n"
-         "  - {name: park, inputs: [CheckReturn], from: {start: '>= 1 G'}, to: {idle: take all P}}\n"
-         "  - {name: finish, inputs: [AbortMissionReceived], from: {start: '>= 1 G'}, "
-         "to: {end: take 1 G}}\n";
+    s +=
+        "transitions:\n"
+        "  - {name: park, inputs: [CheckReturn], from: {start: '>= 1 G'}, to: {idle: take all P}}\n"
+        "  - {name: finish, inputs: [AbortMissionReceived], from: {start: '>= 1 G'}, "
+        "to: {end: take 1 G}}\n";
     for (int i = 0; i < kLanes; ++i) {
       const std::string lane = "lane" + std::to_string(i);
       s += "  - {name: assign" + std::to_string(i) +
@@ -99,8 +101,12 @@ void dispatch_and_fire(benchmark::State& state, bool record) {
   state.counters["proxy_tokens"] = kProxies;
 }
 
-void BM_DispatchAndFire(benchmark::State& state) { dispatch_and_fire(state, false); }
-void BM_DispatchAndFireRecorded(benchmark::State& state) { dispatch_and_fire(state, true); }
+void BM_DispatchAndFire(benchmark::State& state) {
+  dispatch_and_fire(state, false);
+}
+void BM_DispatchAndFireRecorded(benchmark::State& state) {
+  dispatch_and_fire(state, true);
+}
 
 BENCHMARK(BM_DispatchAndFire)->Arg(10)->Arg(100)->Arg(1000);
 BENCHMARK(BM_DispatchAndFireRecorded)->Arg(10)->Arg(100)->Arg(1000);

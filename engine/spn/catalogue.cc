@@ -14,7 +14,8 @@ const FieldSpec* EventClass::field(const std::string& field_name) const {
 
 ClassId EventCatalogue::add(EventClass event_class) {
   if (by_name_.count(event_class.name)) {
-    throw std::invalid_argument("event class '" + event_class.name + "' is already in the catalogue");
+    throw std::invalid_argument("event class '" + event_class.name +
+                                "' is already in the catalogue");
   }
   const auto id = static_cast<ClassId>(classes_.size());
   by_name_[event_class.name] = id;
@@ -47,7 +48,8 @@ EventCatalogue EventCatalogue::standard() {
     c.add({std::move(name), EventDirection::kInput, std::move(fields), {}, false, Builtin::kNone});
   };
   // Output events: commands and requests to proxies, services and the operator.
-  out("ProxyExecutePath", {{"paths", T::kProxyPaths}}, {"ProxyPathCompleted", "ProxyPathFailed"}, true);
+  out("ProxyExecutePath", {{"paths", T::kProxyPaths}}, {"ProxyPathCompleted", "ProxyPathFailed"},
+      true);
   out("ProxyGotoPoint", {{"point", T::kPoint}}, {"ProxyPathCompleted", "ProxyPathFailed"}, true);
   out("ProxyStationKeep", {{"point", T::kPoint}, {"radius_m", T::kDouble}}, {}, true);
   out("ProxyEmergencyAbort", {}, {});

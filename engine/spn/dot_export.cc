@@ -17,11 +17,20 @@ std::string html(const std::string& s) {
   std::string out;
   for (char c : s) {
     switch (c) {
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '&': out += "&amp;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '&':
+        out += "&amp;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -74,7 +83,9 @@ DotMarking marking_of(const Runtime& runtime, InstanceId instance) {
       const Token& t = pt.token;
       DotToken d;
       switch (t.kind) {
-        case TokenKind::kGeneric: d.label = "G"; break;
+        case TokenKind::kGeneric:
+          d.label = "G";
+          break;
         case TokenKind::kProxy:
           d.label = runtime.proxy_name(t.proxy);
           d.colour = t.proxy;
@@ -95,8 +106,10 @@ DotMarking marking_of(const Runtime& runtime, InstanceId instance) {
 std::string to_dot(const PlanLibrary& library, int plan_index, const DotMarking* marking) {
   const PlanModel& plan = library.plans.at(static_cast<std::size_t>(plan_index));
   const EventCatalogue& cat = *library.catalogue;
-  std::string s = "digraph " + quoted(plan.name) + " {\n  rankdir=LR;\n"
-                  "  node [fontname=\"Helvetica\"];\n  edge [fontname=\"Helvetica\", fontsize=10];\n";
+  std::string s =
+      "digraph " + quoted(plan.name) +
+      " {\n  rankdir=LR;\n"
+      "  node [fontname=\"Helvetica\"];\n  edge [fontname=\"Helvetica\", fontsize=10];\n";
   for (std::size_t i = 0; i < plan.places.size(); ++i) {
     const PlaceSpec& p = plan.places[i];
     std::string label = "<<B>" + html(p.name) + "</B>";
@@ -114,7 +127,8 @@ std::string to_dot(const PlanLibrary& library, int plan_index, const DotMarking*
     }
     label += ">";
     const char* fill = p.is_start ? "#b6e3b6" : p.is_end ? "#f4b6b6" : "#ffffff";
-    s += "  p" + std::to_string(i) + " [shape=" + (p.submissions.empty() ? "ellipse" : "doublecircle") +
+    s += "  p" + std::to_string(i) +
+         " [shape=" + (p.submissions.empty() ? "ellipse" : "doublecircle") +
          ", style=filled, fillcolor=\"" + fill + "\", label=" + label + "];\n";
   }
   for (std::size_t i = 0; i < plan.transitions.size(); ++i) {
@@ -130,13 +144,15 @@ std::string to_dot(const PlanLibrary& library, int plan_index, const DotMarking*
     const TransitionSpec& t = plan.transitions[i];
     for (const InEdge& e : t.in_edges) {
       std::string label;
-      for (const InRequirement& r : e.requirements) label += (label.empty() ? "" : "\n") + to_string(r);
+      for (const InRequirement& r : e.requirements)
+        label += (label.empty() ? "" : "\n") + to_string(r);
       s += "  p" + std::to_string(e.place) + " -> t" + std::to_string(i);
       s += label.empty() ? ";\n" : " [label=" + quoted(label) + "];\n";
     }
     for (const OutEdge& e : t.out_edges) {
       std::string label;
-      for (const OutRequirement& r : e.requirements) label += (label.empty() ? "" : "\n") + to_string(r);
+      for (const OutRequirement& r : e.requirements)
+        label += (label.empty() ? "" : "\n") + to_string(r);
       s += "  t" + std::to_string(i) + " -> p" + std::to_string(e.place);
       s += label.empty() ? ";\n" : " [label=" + quoted(label) + "];\n";
     }

@@ -37,7 +37,9 @@ struct Relevant {
   }
 };
 
-bool has(const std::vector<ProxyId>& v, ProxyId x) { return std::binary_search(v.begin(), v.end(), x); }
+bool has(const std::vector<ProxyId>& v, ProxyId x) {
+  return std::binary_search(v.begin(), v.end(), x);
+}
 
 // Takes one token equal to `t` out of `pool` (sub-mission tokens are matched by identity).
 bool take_from(std::vector<Token>& pool, const Token& t) {
@@ -89,10 +91,14 @@ bool Runtime::token_matches(const InstanceState& s, const Token& t, Criterion c,
                             const std::vector<ProxyId>& proxies,
                             const std::vector<TaskId>& tasks) const {
   switch (c) {
-    case Criterion::kGeneric: return t.kind == TokenKind::kGeneric;
-    case Criterion::kAnyProxy: return t.kind == TokenKind::kProxy;
-    case Criterion::kAnyTask: return t.kind == TokenKind::kTask;
-    case Criterion::kAnyToken: return true;
+    case Criterion::kGeneric:
+      return t.kind == TokenKind::kGeneric;
+    case Criterion::kAnyProxy:
+      return t.kind == TokenKind::kProxy;
+    case Criterion::kAnyTask:
+      return t.kind == TokenKind::kTask;
+    case Criterion::kAnyToken:
+      return true;
     case Criterion::kSpecificTask:
       return t.kind == TokenKind::kTask && task_index >= 0 &&
              t.task == s.tasks[static_cast<std::size_t>(task_index)];
@@ -104,7 +110,8 @@ bool Runtime::token_matches(const InstanceState& s, const Token& t, Criterion c,
         return owner != kNoProxy && has(proxies, owner);
       }
       return false;
-    case Criterion::kSubMissionToken: return false;  // matched against returned tokens instead
+    case Criterion::kSubMissionToken:
+      return false;  // matched against returned tokens instead
   }
   return false;
 }
@@ -126,15 +133,17 @@ bool Runtime::requirement_holds(const InstanceState& s, const PlaceState& place,
   if (r.op == InOp::kAll) {
     if (proxies.empty() && tasks.empty()) return false;
     for (ProxyId p : proxies) {
-      const bool present = std::any_of(place.tokens.begin(), place.tokens.end(), [&](const PlacedToken& t) {
-        return t.token.kind == TokenKind::kProxy && t.token.proxy == p;
-      });
+      const bool present =
+          std::any_of(place.tokens.begin(), place.tokens.end(), [&](const PlacedToken& t) {
+            return t.token.kind == TokenKind::kProxy && t.token.proxy == p;
+          });
       if (!present) return false;
     }
     for (TaskId k : tasks) {
-      const bool present = std::any_of(place.tokens.begin(), place.tokens.end(), [&](const PlacedToken& t) {
-        return t.token.kind == TokenKind::kTask && t.token.task == k;
-      });
+      const bool present =
+          std::any_of(place.tokens.begin(), place.tokens.end(), [&](const PlacedToken& t) {
+            return t.token.kind == TokenKind::kTask && t.token.task == k;
+          });
       if (!present) return false;
     }
     return true;
@@ -155,10 +164,14 @@ bool Runtime::requirement_holds(const InstanceState& s, const PlaceState& place,
     }
   }
   switch (r.op) {
-    case InOp::kAbsent: return count == 0;
-    case InOp::kAtLeast: return count >= r.count;
-    case InOp::kLessThan: return count < r.count;
-    default: return true;
+    case InOp::kAbsent:
+      return count == 0;
+    case InOp::kAtLeast:
+      return count >= r.count;
+    case InOp::kLessThan:
+      return count < r.count;
+    default:
+      return true;
   }
 }
 
@@ -301,7 +314,8 @@ void Runtime::fire(InstanceId id, int transition) {
     if (!adds[e].empty()) enter_place(id, ts.out_edges[e].place, std::move(adds[e]));
   }
   // Lines 29-43: transitions that may have become enabled.
-  for (int p : ts.in_places) add_candidates(id, pm.places[static_cast<std::size_t>(p)].out_transitions);
+  for (int p : ts.in_places)
+    add_candidates(id, pm.places[static_cast<std::size_t>(p)].out_transitions);
 }
 
 void Runtime::remove_tokens(InstanceId id, int place, const std::vector<char>& remove) {
@@ -460,8 +474,12 @@ void Runtime::emit(InstanceId id, int place, const OutputEventSpec& spec,
     OutputField f;
     f.name = b.field;
     switch (b.kind) {
-      case FieldBinding::Kind::kConstant: f.value = b.constant; break;
-      case FieldBinding::Kind::kVariable: f.value = var_slot(s, b.variable); break;
+      case FieldBinding::Kind::kConstant:
+        f.value = b.constant;
+        break;
+      case FieldBinding::Kind::kVariable:
+        f.value = var_slot(s, b.variable);
+        break;
       case FieldBinding::Kind::kOperator:
         f.operator_supplied = true;
         f.prompt = b.prompt;
@@ -491,16 +509,19 @@ void Runtime::emit(InstanceId id, int place, const OutputEventSpec& spec,
         tm.cause = ev->id;
         tm.instance = id;
         tm.name = n && n->value ? n->value->as_string() : "";
-        auto pos = std::upper_bound(state_.timers.begin(), state_.timers.end(), tm,
-                                    [](const Timer& a, const Timer& b) {
-                                      return a.due_s < b.due_s || (a.due_s == b.due_s && a.seq < b.seq);
-                                    });
+        auto pos = std::upper_bound(
+            state_.timers.begin(), state_.timers.end(), tm, [](const Timer& a, const Timer& b) {
+              return a.due_s < b.due_s || (a.due_s == b.due_s && a.seq < b.seq);
+            });
         state_.timers.insert(pos, std::move(tm));
       }
       break;
     case Builtin::kAbortMission:
-    case Builtin::kCompleteMission: commands_.emplace_back(ec.builtin, id); break;
-    case Builtin::kNone: break;
+    case Builtin::kCompleteMission:
+      commands_.emplace_back(ec.builtin, id);
+      break;
+    case Builtin::kNone:
+      break;
   }
   for (const OutputHandler& h : handlers_[static_cast<std::size_t>(spec.class_id)]) h(*ev);
 }

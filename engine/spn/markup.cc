@@ -5,18 +5,24 @@ namespace flotilla::spn {
 
 const char* to_string(ProxyDisplay d) {
   switch (d) {
-    case ProxyDisplay::kNone: return "none";
-    case ProxyDisplay::kRelevant: return "relevant";
-    case ProxyDisplay::kAll: return "all";
+    case ProxyDisplay::kNone:
+      return "none";
+    case ProxyDisplay::kRelevant:
+      return "relevant";
+    case ProxyDisplay::kAll:
+      return "all";
   }
   return "none";
 }
 
 const char* to_string(InitiativeTrigger t) {
   switch (t) {
-    case InitiativeTrigger::kNever: return "never";
-    case InitiativeTrigger::kTimeout: return "timeout";
-    case InitiativeTrigger::kImmediately: return "immediately";
+    case InitiativeTrigger::kNever:
+      return "never";
+    case InitiativeTrigger::kTimeout:
+      return "timeout";
+    case InitiativeTrigger::kImmediately:
+      return "immediately";
   }
   return "never";
 }

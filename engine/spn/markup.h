@@ -1,5 +1,5 @@
-// Markup on events: hints for the operator interface and autonomy (relevant proxy display, priority,
-// mixed-initiative trigger).
+// Markup on events: hints for the operator interface and autonomy (relevant proxy display,
+// priority, mixed-initiative trigger).
 #pragma once
 
 #include <string>
@@ -12,8 +12,9 @@ enum class InitiativeTrigger : unsigned char { kNever, kTimeout, kImmediately };
 struct Markup {
   ProxyDisplay relevant_proxy = ProxyDisplay::kNone;  // which proxies a GUI should show
   int priority = 0;                                   // higher = more urgent
-  InitiativeTrigger trigger = InitiativeTrigger::kNever;  // when autonomy decides instead of the operator
-  double timeout_s = 0.0;                              // for kTimeout: simulated seconds to wait
+  InitiativeTrigger trigger =
+      InitiativeTrigger::kNever;  // when autonomy decides instead of the operator
+  double timeout_s = 0.0;         // for kTimeout: simulated seconds to wait
 
   friend bool operator==(const Markup&, const Markup&) = default;
 };

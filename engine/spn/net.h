@@ -1,6 +1,6 @@
 // The compiled, immutable SAMI Petri Net of a plan: places with output events and sub-missions,
-// transitions with input events, edges with requirements, variables and tasks. A PlanLibrary holds a
-// root plan and every sub-mission plan it includes, with shared precomputed indices.
+// transitions with input events, edges with requirements, variables and tasks. A PlanLibrary holds
+// a root plan and every sub-mission plan it includes, with shared precomputed indices.
 #pragma once
 
 #include <map>
@@ -120,7 +120,7 @@ struct PlanModel {
 
 struct PlanLibrary {
   std::shared_ptr<const EventCatalogue> catalogue;
-  std::vector<PlanModel> plans;  // plans[0] is the root plan; sub-missions follow
+  std::vector<PlanModel> plans;       // plans[0] is the root plan; sub-missions follow
   std::vector<VariableSpec> globals;  // every global variable of every plan, by name (ascending)
 
   const PlanModel& root() const { return plans.front(); }

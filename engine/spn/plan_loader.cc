@@ -26,7 +26,9 @@ std::vector<Entry> map_entries(const YamlValue& v, DiagnosticSink& sink, const s
   return out;
 }
 
-std::string scalar_or_empty(const YamlValue& v) { return v.is_scalar() ? v.node().Scalar() : ""; }
+std::string scalar_or_empty(const YamlValue& v) {
+  return v.is_scalar() ? v.node().Scalar() : "";
+}
 
 class Loader {
  public:
@@ -66,7 +68,8 @@ class Loader {
   // Returns the plan index, or -1 when it could not be read.
   int load_file(const std::string& path, const SourceLocation& from) {
     if (std::find(stack_.begin(), stack_.end(), path) != stack_.end()) {
-      sink_.error(from, "sub-mission '" + path + "' includes itself (cycle: " + cycle_text(path) + ")");
+      sink_.error(from,
+                  "sub-mission '" + path + "' includes itself (cycle: " + cycle_text(path) + ")");
       return -1;
     }
     if (auto it = loaded_.find(path); it != loaded_.end()) return it->second;
@@ -136,7 +139,8 @@ class Loader {
     }
     YamlValue transitions = m.get("transitions");
     if (transitions.defined() && !transitions.is_null()) {
-      for (const YamlValue& t : transitions.elements(sink_, "transitions")) parse_transition(t, plan);
+      for (const YamlValue& t : transitions.elements(sink_, "transitions"))
+        parse_transition(t, plan);
     }
     YamlValue join = m.get("join_place");
     if (join.defined()) {
@@ -195,9 +199,12 @@ class Loader {
       var.type = *type;
       if (scope_node.defined()) {
         const std::string s = scalar_or_empty(scope_node);
-        if (s == "local") var.scope = VariableScope::kLocal;
-        else if (s == "inherited") var.scope = VariableScope::kInherited;
-        else if (s == "global") var.scope = VariableScope::kGlobal;
+        if (s == "local")
+          var.scope = VariableScope::kLocal;
+        else if (s == "inherited")
+          var.scope = VariableScope::kInherited;
+        else if (s == "global")
+          var.scope = VariableScope::kGlobal;
         else {
           sink_.error(scope_node.where(), "unknown variable scope '" + s + "'",
                       "scopes are local, inherited and global");
@@ -206,9 +213,9 @@ class Loader {
       }
       if (initial_node.defined()) {
         if (var.scope == VariableScope::kInherited) {
-          sink_.error(initial_node.where(),
-                      "inherited variable '" + var.name + "' takes its value from the parent plan "
-                      "and cannot have an initial value");
+          sink_.error(initial_node.where(), "inherited variable '" + var.name +
+                                                "' takes its value from the parent plan "
+                                                "and cannot have an initial value");
           continue;
         }
         var.initial = parse_constant(initial_node, var.type, sink_,
@@ -223,15 +230,16 @@ class Loader {
     for (const VariableSpec& g : library_->globals) {
       if (g.name != var.name) continue;
       if (g.type != var.type) {
-        sink_.error(var.where, "global variable '" + var.name + "' has type " + type_name(var.type) +
-                                   " here but " + type_name(g.type) + " at " + g.where.path + ":" +
-                                   std::to_string(g.where.line));
+        sink_.error(var.where, "global variable '" + var.name + "' has type " +
+                                   type_name(var.type) + " here but " + type_name(g.type) + " at " +
+                                   g.where.path + ":" + std::to_string(g.where.line));
       }
       return;
     }
     auto& globals = library_->globals;
-    auto pos = std::lower_bound(globals.begin(), globals.end(), var,
-                                [](const VariableSpec& a, const VariableSpec& b) { return a.name < b.name; });
+    auto pos = std::lower_bound(
+        globals.begin(), globals.end(), var,
+        [](const VariableSpec& a, const VariableSpec& b) { return a.name < b.name; });
     globals.insert(pos, var);
   }
 
@@ -268,9 +276,12 @@ class Loader {
     YamlValue rp = m.get("relevant_proxy");
     if (rp.defined()) {
       const std::string s = scalar_or_empty(rp);
-      if (s == "none") mk.relevant_proxy = ProxyDisplay::kNone;
-      else if (s == "relevant") mk.relevant_proxy = ProxyDisplay::kRelevant;
-      else if (s == "all") mk.relevant_proxy = ProxyDisplay::kAll;
+      if (s == "none")
+        mk.relevant_proxy = ProxyDisplay::kNone;
+      else if (s == "relevant")
+        mk.relevant_proxy = ProxyDisplay::kRelevant;
+      else if (s == "all")
+        mk.relevant_proxy = ProxyDisplay::kAll;
       else {
         sink_.error(rp.where(), "markup relevant_proxy must be none, relevant or all");
         good = false;
@@ -280,9 +291,12 @@ class Loader {
     YamlValue tr = m.get("trigger");
     if (tr.defined()) {
       const std::string s = scalar_or_empty(tr);
-      if (s == "never") mk.trigger = InitiativeTrigger::kNever;
-      else if (s == "timeout") mk.trigger = InitiativeTrigger::kTimeout;
-      else if (s == "immediately") mk.trigger = InitiativeTrigger::kImmediately;
+      if (s == "never")
+        mk.trigger = InitiativeTrigger::kNever;
+      else if (s == "timeout")
+        mk.trigger = InitiativeTrigger::kTimeout;
+      else if (s == "immediately")
+        mk.trigger = InitiativeTrigger::kImmediately;
       else {
         sink_.error(tr.where(), "markup trigger must be never, timeout or immediately");
         good = false;
@@ -322,7 +336,8 @@ class Loader {
         if (!fs) {
           std::vector<std::string> names;
           for (const FieldSpec& f : ec.fields) names.push_back(f.name);
-          sink_.error(key.where(), ec.name + " has no field '" + fname + "'", hint_for(fname, names));
+          sink_.error(key.where(), ec.name + " has no field '" + fname + "'",
+                      hint_for(fname, names));
           continue;
         }
         FieldBinding b;
@@ -345,7 +360,8 @@ class Loader {
             continue;
           }
         } else {
-          b.constant = parse_constant(value, fs->type, sink_, "field '" + fname + "' of " + ec.name);
+          b.constant =
+              parse_constant(value, fs->type, sink_, "field '" + fname + "' of " + ec.name);
           if (!b.constant) continue;
         }
         out.fields.push_back(std::move(b));
@@ -378,10 +394,13 @@ class Loader {
     sm.path = *rel;
     if (mode_node.defined()) {
       const std::string s = scalar_or_empty(mode_node);
-      if (s == "dynamic") sm.mode = SubMissionMode::kDynamic;
-      else if (s == "static") sm.mode = SubMissionMode::kStatic;
+      if (s == "dynamic")
+        sm.mode = SubMissionMode::kDynamic;
+      else if (s == "static")
+        sm.mode = SubMissionMode::kStatic;
       else {
-        sink_.error(mode_node.where(), "sub-mission mode must be dynamic or static, got '" + s + "'");
+        sink_.error(mode_node.where(),
+                    "sub-mission mode must be dynamic or static, got '" + s + "'");
         return;
       }
     }
@@ -415,7 +434,8 @@ class Loader {
     }
     YamlValue suppress = m.get("suppress");
     if (suppress.defined()) {
-      const std::vector<std::string> ids = {kWarnUnreachable, kWarnNoEndPath, kWarnNoBatteryHandling};
+      const std::vector<std::string> ids = {kWarnUnreachable, kWarnNoEndPath,
+                                            kWarnNoBatteryHandling};
       for (const YamlValue& s : suppress.elements(sink_, "suppress")) {
         auto id = s.as_string(sink_, "warning id");
         if (!id) continue;
@@ -496,8 +516,9 @@ class Loader {
         }
         if (fs->type != ValueType::kBool && fs->type != ValueType::kInt &&
             fs->type != ValueType::kDouble && fs->type != ValueType::kString) {
-          sink_.error(key.where(), "field '" + fname + "' has type " + type_name(fs->type) +
-                                       "; where: compares only bool, int, double and string fields");
+          sink_.error(key.where(),
+                      "field '" + fname + "' has type " + type_name(fs->type) +
+                          "; where: compares only bool, int, double and string fields");
           continue;
         }
         auto c = parse_constant(value, fs->type, sink_, "where " + fname);
@@ -641,10 +662,10 @@ class Loader {
               sink_.error(sm.where, "sub-mission '" + sm.path + "' inherits variable '" + var.name +
                                         "' but plan '" + parent.name + "' has no such variable");
             } else if (parent.variables[static_cast<std::size_t>(pv)].type != var.type) {
-              sink_.error(sm.where, "sub-mission '" + sm.path + "' inherits variable '" + var.name +
-                                        "' as " + type_name(var.type) + " but plan '" + parent.name +
-                                        "' declares it " +
-                                        type_name(parent.variables[static_cast<std::size_t>(pv)].type));
+              sink_.error(sm.where,
+                          "sub-mission '" + sm.path + "' inherits variable '" + var.name + "' as " +
+                              type_name(var.type) + " but plan '" + parent.name + "' declares it " +
+                              type_name(parent.variables[static_cast<std::size_t>(pv)].type));
             }
           }
         }

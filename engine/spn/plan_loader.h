@@ -19,8 +19,8 @@ struct LoadOptions {
   int max_include_depth = 32;
 };
 
-// Loads `path` and its sub-missions. Errors and warnings go to `sink`; returns nullptr when any error
-// was reported.
+// Loads `path` and its sub-missions. Errors and warnings go to `sink`; returns nullptr when any
+// error was reported.
 std::shared_ptr<const PlanLibrary> load_plan(const std::string& path,
                                              std::shared_ptr<const EventCatalogue> catalogue,
                                              DiagnosticSink& sink, const LoadOptions& options = {});

@@ -42,8 +42,8 @@ void check_start_and_end(const PlanModel& plan, DiagnosticSink& sink) {
                "mark exactly one place with `start: true`");
   }
   for (std::size_t i = 1; i < starts.size(); ++i) {
-    sink.error(starts[i]->where, "several start places: '" + starts[0]->name + "' and '" +
-                                     starts[i]->name + "'",
+    sink.error(starts[i]->where,
+               "several start places: '" + starts[0]->name + "' and '" + starts[i]->name + "'",
                "a plan has exactly one start place");
   }
   if (plan.end_places.empty()) {
@@ -158,9 +158,10 @@ void warn_battery(const PlanLibrary& lib, const PlanModel& plan, DiagnosticSink&
       }
     }
     if (!handled) {
-      sink.warning(p.where, "boats can be in place '" + p.name + "' (" +
-                                lib.catalogue->at(moving->class_id).name +
-                                ") without any BatteryCritical handling",
+      sink.warning(p.where,
+                   "boats can be in place '" + p.name + "' (" +
+                       lib.catalogue->at(moving->class_id).name +
+                       ") without any BatteryCritical handling",
                    "add a transition on BatteryCritical or a proxy interrupt "
                    "(ProxyInterruptReceived), or `suppress: [no_battery_handling]`");
     }

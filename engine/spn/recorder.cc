@@ -8,15 +8,24 @@ namespace flotilla::spn {
 
 const char* to_string(RecordKind kind) {
   switch (kind) {
-    case RecordKind::kProxyJoined: return "proxy_joined";
-    case RecordKind::kPlanStarted: return "plan_started";
-    case RecordKind::kReceived: return "received";
-    case RecordKind::kOutput: return "output";
-    case RecordKind::kFiring: return "firing";
-    case RecordKind::kMarking: return "marking";
-    case RecordKind::kPlanState: return "plan_state";
-    case RecordKind::kCommand: return "command";
-    case RecordKind::kError: return "error";
+    case RecordKind::kProxyJoined:
+      return "proxy_joined";
+    case RecordKind::kPlanStarted:
+      return "plan_started";
+    case RecordKind::kReceived:
+      return "received";
+    case RecordKind::kOutput:
+      return "output";
+    case RecordKind::kFiring:
+      return "firing";
+    case RecordKind::kMarking:
+      return "marking";
+    case RecordKind::kPlanState:
+      return "plan_state";
+    case RecordKind::kCommand:
+      return "command";
+    case RecordKind::kError:
+      return "error";
   }
   return "?";
 }
@@ -39,8 +48,11 @@ std::string Runtime::record_json(const Record& r) const {
   switch (r.kind) {
     case RecordKind::kProxyJoined:
     case RecordKind::kCommand:
-    case RecordKind::kError: s += ",\"text\":" + json_quote(r.text); break;
-    case RecordKind::kPlanStarted: break;
+    case RecordKind::kError:
+      s += ",\"text\":" + json_quote(r.text);
+      break;
+    case RecordKind::kPlanStarted:
+      break;
     case RecordKind::kPlanState:
       s += ",\"status\":" + json_quote(r.text);
       if (r.count) s += ",\"parent\":" + std::to_string(r.count);

@@ -18,15 +18,22 @@ void replay(const std::vector<Record>& records, Runtime& fresh) {
         if (fresh.now_s() < r.time_s) fresh.advance_to(r.time_s);
         fresh.start();
         break;
-      case RecordKind::kReceived: fresh.replay_event(r); break;
+      case RecordKind::kReceived:
+        fresh.replay_event(r);
+        break;
       case RecordKind::kCommand:
         if (fresh.now_s() < r.time_s) fresh.advance_to(r.time_s);
-        if (r.text == "abort") fresh.abort(r.instance);
-        else if (r.text == "complete") fresh.complete(r.instance);
-        else if (r.text == "soft_restart") fresh.soft_restart(r.instance);
-        else if (r.text == "hard_restart") fresh.hard_restart(r.instance);
+        if (r.text == "abort")
+          fresh.abort(r.instance);
+        else if (r.text == "complete")
+          fresh.complete(r.instance);
+        else if (r.text == "soft_restart")
+          fresh.soft_restart(r.instance);
+        else if (r.text == "hard_restart")
+          fresh.hard_restart(r.instance);
         break;
-      default: break;
+      default:
+        break;
     }
   }
   fresh.set_replaying(false);

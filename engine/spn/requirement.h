@@ -32,7 +32,7 @@ struct InRequirement {
   InOp op = InOp::kNone;
   int count = 0;  // n of >= n / < n
   Criterion criterion = Criterion::kAnyToken;
-  std::string task;  // for kSpecificTask: the plan's task name
+  std::string task;     // for kSpecificTask: the plan's task name
   int task_index = -1;  // resolved by the loader
 };
 

@@ -9,10 +9,14 @@ namespace flotilla::spn {
 
 const char* to_string(InstanceStatus s) {
   switch (s) {
-    case InstanceStatus::kRunning: return "running";
-    case InstanceStatus::kCompleted: return "completed";
-    case InstanceStatus::kAborted: return "aborted";
-    case InstanceStatus::kRetired: return "retired";
+    case InstanceStatus::kRunning:
+      return "running";
+    case InstanceStatus::kCompleted:
+      return "completed";
+    case InstanceStatus::kAborted:
+      return "aborted";
+    case InstanceStatus::kRetired:
+      return "retired";
   }
   return "?";
 }
@@ -398,7 +402,8 @@ bool Runtime::where_matches(const InputEventSpec& spec, const InputEvent& ev) co
 
 void Runtime::deliver(const std::shared_ptr<const InputEvent>& event, ClassId class_id) {
   const InputEvent& ev = *event;
-  for (auto [task, proxy] : ev.allocations) state_.tasks[static_cast<std::size_t>(task)].proxy = proxy;
+  for (auto [task, proxy] : ev.allocations)
+    state_.tasks[static_cast<std::size_t>(task)].proxy = proxy;
   int matched = 0;
   if (ev.cause != 0) {
     // A reply: the output-event instance names the place; the place's static table names the
@@ -411,8 +416,9 @@ void Runtime::deliver(const std::shared_ptr<const InputEvent>& event, ClassId cl
       auto slots = place.reply_slots.find(class_id);
       if (s.status == InstanceStatus::kRunning && slots != place.reply_slots.end()) {
         for (auto [t, slot] : slots->second) {
-          const InputEventSpec& spec =
-              plan_of(s).transitions[static_cast<std::size_t>(t)].inputs[static_cast<std::size_t>(slot)];
+          const InputEventSpec& spec = plan_of(s)
+                                           .transitions[static_cast<std::size_t>(t)]
+                                           .inputs[static_cast<std::size_t>(slot)];
           if (!where_matches(spec, ev)) continue;
           receive(info.instance, t, slot, ev);
           ++matched;
@@ -500,7 +506,9 @@ void Runtime::record(Record r) {
 
 // ---- queries ----
 
-InstanceStatus Runtime::status(InstanceId id) const { return instance(id).status; }
+InstanceStatus Runtime::status(InstanceId id) const {
+  return instance(id).status;
+}
 
 const InstanceState& Runtime::instance(InstanceId id) const {
   if (id == 0 || id > state_.instances.size()) {
@@ -518,7 +526,8 @@ std::vector<InstanceId> Runtime::children(InstanceId id) const {
 std::vector<Token> Runtime::tokens(InstanceId id, const std::string& place) const {
   const InstanceState& s = instance(id);
   const int p = plan_of(s).find_place(place);
-  if (p < 0) throw std::invalid_argument("plan '" + plan_of(s).name + "' has no place '" + place + "'");
+  if (p < 0)
+    throw std::invalid_argument("plan '" + plan_of(s).name + "' has no place '" + place + "'");
   std::vector<Token> out;
   if (s.places.empty()) return out;  // retired
   for (const PlacedToken& t : s.places[static_cast<std::size_t>(p)].tokens) out.push_back(t.token);
@@ -527,9 +536,12 @@ std::vector<Token> Runtime::tokens(InstanceId id, const std::string& place) cons
 
 std::string Runtime::token_text(const Token& t) const {
   switch (t.kind) {
-    case TokenKind::kGeneric: return "G";
-    case TokenKind::kProxy: return "P:" + proxy_name(t.proxy);
-    case TokenKind::kTask: return "T:" + task_state(t.task).name;
+    case TokenKind::kGeneric:
+      return "G";
+    case TokenKind::kProxy:
+      return "P:" + proxy_name(t.proxy);
+    case TokenKind::kTask:
+      return "T:" + task_state(t.task).name;
   }
   return "?";
 }
@@ -546,7 +558,8 @@ std::string Runtime::marking_text(InstanceId id, const std::string& place) const
 const Value& Runtime::variable(InstanceId id, const std::string& name) const {
   const InstanceState& s = instance(id);
   const int v = plan_of(s).find_variable(name);
-  if (v < 0) throw std::invalid_argument("plan '" + plan_of(s).name + "' has no variable '" + name + "'");
+  if (v < 0)
+    throw std::invalid_argument("plan '" + plan_of(s).name + "' has no variable '" + name + "'");
   const VarRef& ref = s.vars[static_cast<std::size_t>(v)];
   if (ref.global) return state_.globals[static_cast<std::size_t>(ref.index)];
   return inst(ref.owner).locals[static_cast<std::size_t>(ref.index)];
@@ -556,7 +569,8 @@ void Runtime::set_variable(InstanceId id, const std::string& name, Value value) 
   require_idle("set_variable");
   InstanceState& s = inst(instance(id).id);
   const int v = plan_of(s).find_variable(name);
-  if (v < 0) throw std::invalid_argument("plan '" + plan_of(s).name + "' has no variable '" + name + "'");
+  if (v < 0)
+    throw std::invalid_argument("plan '" + plan_of(s).name + "' has no variable '" + name + "'");
   Value& slot = var_slot(s, v);
   if (slot.type() != value.type()) {
     throw std::invalid_argument("variable '" + name + "' has type " + type_name(slot.type()) +

@@ -84,8 +84,8 @@ class Runtime {
   std::size_t live_outputs() const { return state_.outputs.size(); }  // matchable output events
   std::size_t queued_events() const { return state_.queue.size(); }
 
-  // Sets a variable of an instance (or a global) from C++, e.g. a station position the mission layer
-  // knows. std::invalid_argument for an unknown name or a value of another type.
+  // Sets a variable of an instance (or a global) from C++, e.g. a station position the mission
+  // layer knows. std::invalid_argument for an unknown name or a value of another type.
   void set_variable(InstanceId instance, const std::string& name, Value value);
   void set_global(const std::string& name, Value value);
 
@@ -166,7 +166,7 @@ class Runtime {
   std::vector<Record> records_;
   std::vector<TransitionKey> candidates_;  // transitions to check, sorted: the firing order
   std::vector<std::pair<Builtin, InstanceId>> commands_;  // builtin mission commands to run
-  bool busy_ = false;       // inside a handler or a cascade
+  bool busy_ = false;                                     // inside a handler or a cascade
   bool replaying_ = false;
 };
 

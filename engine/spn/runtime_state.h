@@ -71,8 +71,8 @@ struct InstanceState {
   int parent_submission = -1;
   SubMissionMode mode = SubMissionMode::kDynamic;
   InstanceStatus status = InstanceStatus::kRunning;
-  bool complete = false;  // a token reached an end place (sub-mission completion gate)
-  std::vector<PlaceState> places;             // per place of the plan
+  bool complete = false;           // a token reached an end place (sub-mission completion gate)
+  std::vector<PlaceState> places;  // per place of the plan
   std::vector<std::vector<SlotState>> slots;  // per transition, per input event
   std::vector<char> armed;                    // per transition: some input place holds a token
   std::vector<Value> locals;                  // per plan variable (used by local ones)
@@ -121,8 +121,8 @@ struct QueuedEvent {
 
 struct RuntimeState {
   double now_s = 0.0;
-  std::vector<std::string> proxies;  // by ProxyId
-  std::vector<TaskState> tasks;      // by TaskId
+  std::vector<std::string> proxies;     // by ProxyId
+  std::vector<TaskState> tasks;         // by TaskId
   std::deque<InstanceState> instances;  // by InstanceId - 1 (a deque keeps references stable)
   std::vector<Value> globals;           // by PlanLibrary::globals index
   std::unordered_map<OutputId, OutputInfo> outputs;  // live output-event instances (lookup only)

@@ -1,5 +1,5 @@
-// Tokens of a SAMI Petri Net: Generic (counters), Proxy (one per boat) and Task (one per plan task),
-// plus the id types shared by the whole runtime.
+// Tokens of a SAMI Petri Net: Generic (counters), Proxy (one per boat) and Task (one per plan
+// task), plus the id types shared by the whole runtime.
 #pragma once
 
 #include <compare>
@@ -18,8 +18,8 @@ inline constexpr TaskId kNoTask = -1;
 
 enum class TokenKind : std::uint8_t { kGeneric, kProxy, kTask };
 
-// A token's colour. Generic tokens are all alike; a Proxy token names its boat; a Task token names its
-// task (the task's allocated proxy lives in the runtime's task table, so every copy sees it).
+// A token's colour. Generic tokens are all alike; a Proxy token names its boat; a Task token names
+// its task (the task's allocated proxy lives in the runtime's task table, so every copy sees it).
 struct Token {
   TokenKind kind = TokenKind::kGeneric;
   ProxyId proxy = kNoProxy;  // for kProxy

@@ -56,20 +56,31 @@ std::string points_json(const std::vector<Point>& ps) {
 
 Value Value::default_of(ValueType type) {
   switch (type) {
-    case ValueType::kBool: return boolean(false);
-    case ValueType::kInt: return integer(0);
-    case ValueType::kDouble: return real(0.0);
-    case ValueType::kString: return string("");
-    case ValueType::kPoint: return point({});
-    case ValueType::kPoints: return points({});
-    case ValueType::kPolygon: return polygon({});
-    case ValueType::kProxies: return proxies({});
-    case ValueType::kProxyPaths: return proxy_paths({});
+    case ValueType::kBool:
+      return boolean(false);
+    case ValueType::kInt:
+      return integer(0);
+    case ValueType::kDouble:
+      return real(0.0);
+    case ValueType::kString:
+      return string("");
+    case ValueType::kPoint:
+      return point({});
+    case ValueType::kPoints:
+      return points({});
+    case ValueType::kPolygon:
+      return polygon({});
+    case ValueType::kProxies:
+      return proxies({});
+    case ValueType::kProxyPaths:
+      return proxy_paths({});
   }
   return {};
 }
 
-const char* type_name(ValueType type) { return kTypeNames[static_cast<std::size_t>(type)]; }
+const char* type_name(ValueType type) {
+  return kTypeNames[static_cast<std::size_t>(type)];
+}
 
 std::optional<ValueType> parse_type_name(const std::string& name) {
   for (std::size_t i = 0; i < kTypeNames.size(); ++i) {
@@ -78,7 +89,9 @@ std::optional<ValueType> parse_type_name(const std::string& name) {
   return std::nullopt;
 }
 
-std::vector<std::string> all_type_names() { return {kTypeNames.begin(), kTypeNames.end()}; }
+std::vector<std::string> all_type_names() {
+  return {kTypeNames.begin(), kTypeNames.end()};
+}
 
 bool constant_allowed(ValueType type) {
   return type != ValueType::kProxies && type != ValueType::kProxyPaths;
@@ -117,8 +130,9 @@ std::optional<Value> parse_constant(const YamlValue& node, ValueType type, Diagn
     }
     case ValueType::kProxies:
     case ValueType::kProxyPaths:
-      sink.error(node.where(), what + " has type " + type_name(type) +
-                                   ", which only exists at run time and cannot be a constant",
+      sink.error(node.where(),
+                 what + " has type " + type_name(type) +
+                     ", which only exists at run time and cannot be a constant",
                  "use a variable ($name) written by an input event");
       return std::nullopt;
   }
@@ -136,11 +150,21 @@ std::string json_quote(const std::string& s) {
   std::string out = "\"";
   for (char c : s) {
     switch (c) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\n': out += "\\n"; break;
-      case '\t': out += "\\t"; break;
-      case '\r': out += "\\r"; break;
+      case '"':
+        out += "\\\"";
+        break;
+      case '\\':
+        out += "\\\\";
+        break;
+      case '\n':
+        out += "\\n";
+        break;
+      case '\t':
+        out += "\\t";
+        break;
+      case '\r':
+        out += "\\r";
+        break;
       default:
         if (static_cast<unsigned char>(c) < 0x20) {
           std::array<char, 8> b{};
@@ -156,13 +180,19 @@ std::string json_quote(const std::string& s) {
 
 std::string to_json(const Value& value, const std::function<std::string(ProxyId)>& proxy_name) {
   switch (value.type()) {
-    case ValueType::kBool: return value.as_bool() ? "true" : "false";
-    case ValueType::kInt: return std::to_string(value.as_int());
-    case ValueType::kDouble: return format_double(value.as_double());
-    case ValueType::kString: return json_quote(value.as_string());
-    case ValueType::kPoint: return point_json(value.as_point());
+    case ValueType::kBool:
+      return value.as_bool() ? "true" : "false";
+    case ValueType::kInt:
+      return std::to_string(value.as_int());
+    case ValueType::kDouble:
+      return format_double(value.as_double());
+    case ValueType::kString:
+      return json_quote(value.as_string());
+    case ValueType::kPoint:
+      return point_json(value.as_point());
     case ValueType::kPoints:
-    case ValueType::kPolygon: return points_json(value.as_points());
+    case ValueType::kPolygon:
+      return points_json(value.as_points());
     case ValueType::kProxies: {
       std::string s = "[";
       const auto& ps = value.as_proxies();

@@ -1,5 +1,5 @@
-// Typed values of plan variables and event fields: bool, int, double, string, point, list of points,
-// polygon, list of proxies and a path per proxy.
+// Typed values of plan variables and event fields: bool, int, double, string, point, list of
+// points, polygon, list of proxies and a path per proxy.
 #pragma once
 
 #include <cstdint>

@@ -74,7 +74,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   flotilla::DiagnosticSink sink;
   flotilla::spn::LoadOptions options;
   options.read_file = builtin_only;
-  auto lib = flotilla::spn::load_plan_text(text, "builtin:fuzz/input.yaml", catalogue(), sink, options);
+  auto lib =
+      flotilla::spn::load_plan_text(text, "builtin:fuzz/input.yaml", catalogue(), sink, options);
   for (const flotilla::Diagnostic& d : sink.diagnostics()) (void)d.format();
   if (lib) run_briefly(lib);
   return 0;

@@ -1,5 +1,5 @@
-// Drives the CLV plans of plans/ the way the operator and services of the thesis would, one event at
-// a time, so the walkthrough, interrupt and determinism tests share one scripted mission.
+// Drives the CLV plans of plans/ the way the operator and services of the thesis would, one event
+// at a time, so the walkthrough, interrupt and determinism tests share one scripted mission.
 #pragma once
 
 #include "tests/spn/spn_test_util.h"

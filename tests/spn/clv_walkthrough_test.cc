@@ -10,8 +10,8 @@
 namespace flotilla::spn {
 namespace {
 
-using ::testing::HasSubstr;
 using testing::Harness;
+using ::testing::HasSubstr;
 
 TEST(ClvWalkthrough, Figure43) {
   auto lib = testing::repo_plan("clv_standard.yaml");

@@ -127,8 +127,9 @@ TEST(Determinism, RecordsAreJsonLines) {
   }
   EXPECT_GT(lines, 50u);
   EXPECT_NE(text.find("\"kind\":\"firing\""), std::string::npos);
-  EXPECT_NE(text.find("\"kind\":\"received\",\"instance\":1,\"class\":\"OperatorInterruptReceived\""),
-            std::string::npos);
+  EXPECT_NE(
+      text.find("\"kind\":\"received\",\"instance\":1,\"class\":\"OperatorInterruptReceived\""),
+      std::string::npos);
 }
 
 }  // namespace

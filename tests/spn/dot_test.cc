@@ -15,7 +15,8 @@ TEST(Dot, PlanStructure) {
   ASSERT_TRUE(lib);
   const std::string dot = to_dot(*lib, 0);
   EXPECT_THAT(dot, HasSubstr("digraph \"clv_interrupts\" {"));
-  EXPECT_THAT(dot, HasSubstr("<B>start</B><BR/><FONT POINT-SIZE=\"10\">OperatorSelectBoatList</FONT>"));
+  EXPECT_THAT(dot,
+              HasSubstr("<B>start</B><BR/><FONT POINT-SIZE=\"10\">OperatorSelectBoatList</FONT>"));
   EXPECT_THAT(dot, HasSubstr("fillcolor=\"#b6e3b6\""));  // start
   EXPECT_THAT(dot, HasSubstr("fillcolor=\"#f4b6b6\""));  // end
   EXPECT_THAT(dot, HasSubstr("[recharge]"));

@@ -1,6 +1,6 @@
-// Interrupts (thesis Fig. 5.2, 5.3): a proxy interrupt takes only the relevant boat while the others
-// carry on; a general interrupt takes every boat; both return the tokens to the destination place
-// with the boats' assignments intact; an interrupt nested inside a sub-mission.
+// Interrupts (thesis Fig. 5.2, 5.3): a proxy interrupt takes only the relevant boat while the
+// others carry on; a general interrupt takes every boat; both return the tokens to the destination
+// place with the boats' assignments intact; an interrupt nested inside a sub-mission.
 #include <gtest/gtest.h>
 
 #include "tests/spn/clv_harness.h"

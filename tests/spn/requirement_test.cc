@@ -1,7 +1,8 @@
-// The compact edge-requirement syntax: every form parses and prints back the same; bad forms say why.
-#include <gtest/gtest.h>
-
+// The compact edge-requirement syntax: every form parses and prints back the same; bad forms say
+// why.
 #include "engine/spn/requirement.h"
+
+#include <gtest/gtest.h>
 
 namespace flotilla::spn {
 namespace {

@@ -10,7 +10,8 @@ namespace {
 using testing::Harness;
 using testing::plan;
 
-// start -(CheckReturn)-> A (1 G, 1 P) + B (other P) -(SignalLow)-> C: take all P, consume 1 G, add 2 G.
+// start -(CheckReturn)-> A (1 G, 1 P) + B (other P) -(SignalLow)-> C: take all P, consume 1 G, add
+// 2 G.
 constexpr const char* kTakeConsumeAdd = R"(
 flotilla_plan: 1
 name: take_consume_add
@@ -109,11 +110,13 @@ transitions:
 std::string parent_with(const std::string& child_file, const std::string& mode) {
   return R"(
 flotilla_plan: 1
-name: parent_)" + mode + R"(
+name: parent_)" +
+         mode + R"(
 places:
   - {name: start, start: true}
   - name: sub
-    submissions: [{plan: )" + child_file + ", mode: " + mode + R"(}]
+    submissions: [{plan: )" +
+         child_file + ", mode: " + mode + R"(}]
   - {name: back}
   - {name: end, end: true}
 transitions:
@@ -476,7 +479,8 @@ TEST(Rules, OutputFieldsFromConstantsOperatorAndVariables) {
   // Local variables: two missions of the same plan do not overwrite each other.
   h.reply("OperatorCreatedLocations", h.outputs[0].id, {},
           {{"locations", Value::points({{1, 2}, {3, 4}})}});
-  h.reply("OperatorCreatedLocations", h.outputs[1].id, {}, {{"locations", Value::points({{9, 9}})}});
+  h.reply("OperatorCreatedLocations", h.outputs[1].id, {},
+          {{"locations", Value::points({{9, 9}})}});
   EXPECT_EQ(h.rt.variable(a, "locations"), Value::points({{1, 2}, {3, 4}}));
   EXPECT_EQ(h.rt.variable(b, "locations"), Value::points({{9, 9}}));
   EXPECT_EQ(h.rt.variable(a, "speed"), Value::real(1.5));
@@ -495,6 +499,80 @@ TEST(Rules, PostRejectsEventsThatDoNotFitTheCatalogue) {
   e.fields.clear();
   e.relevant_proxies = {7};
   EXPECT_THROW(h.rt.post(e), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace flotilla::spn
+
+namespace flotilla::spn {
+namespace {
+
+constexpr const char* kInheritChild = R"(
+flotilla_plan: 1
+name: inherit_child
+variables:
+  found: {type: points, scope: inherited}
+places:
+  - {name: start, start: true}
+  - {name: end, end: true}
+transitions:
+  - name: report
+    inputs: [{event: OperatorCreatedLocations, writes: {locations: found}}]
+    from: {start: ">= 1 P"}
+    to: {end: take all P}
+)";
+
+constexpr const char* kInheritParent = R"(
+flotilla_plan: 1
+name: inherit_parent
+variables:
+  found: {type: points}
+places:
+  - {name: start, start: true}
+  - name: search
+    submissions: [inherit_child.yaml]
+  - name: report
+    outputs: [{event: AllocationRequest, fields: {locations: $found}}]
+  - {name: end, end: true}
+transitions:
+  - name: go
+    inputs: [CheckReturn]
+    from: {start: ">= 1 G"}
+    to: {search: take all P}
+  - name: back
+    from: {search: ">= 1 SMT"}
+    to: {report: take all SMT}
+  - name: finish
+    inputs: [AbortMissionReceived]
+    from: {report: ">= 1 P"}
+    to: {end: take all P}
+)";
+
+TEST(Rules, SubMissionsReturnValuesThroughInheritedVariables) {
+  testing::add_file("inherit_child.yaml", kInheritChild);
+  testing::Harness h(testing::plan("inherit_parent.yaml", kInheritParent));
+  h.rt.add_proxy("b0");
+  const InstanceId m = h.rt.start();
+  h.observe("CheckReturn");
+  const InstanceId child = h.rt.children(m).at(0);
+  h.observe("OperatorCreatedLocations", {}, {{"locations", Value::points({{4, 2}})}}, child);
+  EXPECT_EQ(h.rt.variable(m, "found"), Value::points({{4, 2}}));
+  EXPECT_EQ(h.marking(m, "report"), "P:b0");
+  EXPECT_EQ(h.last("AllocationRequest").field("locations")->value, Value::points({{4, 2}}));
+}
+
+TEST(Rules, NoEventIsDroppedHoweverManyAreQueued) {
+  testing::Harness h(testing::plan("loop.yaml", kLoop));
+  h.rt.start();
+  for (int i = 0; i < 5000; ++i) {
+    InputEvent e;
+    e.class_name = "CheckReturn";
+    h.rt.post(e);
+  }
+  EXPECT_EQ(h.rt.queued_events(), 5000u);
+  h.rt.run_pending();
+  EXPECT_EQ(h.rt.queued_events(), 0u);
+  EXPECT_EQ(h.firings("again"), 5000);
 }
 
 }  // namespace

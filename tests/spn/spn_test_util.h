@@ -106,10 +106,10 @@ class Harness {
   int firings(const std::string& transition) const {
     int n = 0;
     for (const Record& r : rt.records()) {
-      if (r.kind == RecordKind::kFiring &&
-          rt.library().plans[static_cast<std::size_t>(r.plan)]
-                  .transitions[static_cast<std::size_t>(r.element)]
-                  .name == transition) {
+      if (r.kind == RecordKind::kFiring && rt.library()
+                                                   .plans[static_cast<std::size_t>(r.plan)]
+                                                   .transitions[static_cast<std::size_t>(r.element)]
+                                                   .name == transition) {
         ++n;
       }
     }

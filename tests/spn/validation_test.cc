@@ -37,7 +37,9 @@ std::string with_line(int line, const std::string& replacement, std::string text
 
 constexpr const char* kNoPathHint = "\n  hint: tokens that reach it can never finish the plan\n";
 
-TEST(Validation, TheBasePlanIsClean) { EXPECT_EQ(messages("valid.yaml", kValid), ""); }
+TEST(Validation, TheBasePlanIsClean) {
+  EXPECT_EQ(messages("valid.yaml", kValid), "");
+}
 
 TEST(Validation, YamlSyntaxError) {
   EXPECT_THAT(messages("syntax.yaml", with_line(2, "name: [unclosed")),
@@ -79,8 +81,9 @@ TEST(Validation, UnknownPlace) {
 }
 
 TEST(Validation, UnknownVariable) {
-  EXPECT_EQ(messages("novar.yaml", with_line(5, "  - {name: start, start: true, outputs: [{event: "
-                                                "AllocationRequest, fields: {locations: $locs}}]}")),
+  EXPECT_EQ(messages("novar.yaml", with_line(5,
+                                             "  - {name: start, start: true, outputs: [{event: "
+                                             "AllocationRequest, fields: {locations: $locs}}]}")),
             "builtin:test/novar.yaml:5:89: error: unknown variable 'locs'\n");
 }
 
@@ -148,8 +151,9 @@ TEST(Validation, EventOfTheWrongDirection) {
 }
 
 TEST(Validation, FieldConstantOfTheWrongType) {
-  EXPECT_EQ(messages("fieldtype.yaml", with_line(6, "  - {name: end, end: true, outputs: [{event: "
-                                                    "StartTimer, fields: {duration_s: soon}}]}")),
+  EXPECT_EQ(messages("fieldtype.yaml", with_line(6,
+                                                 "  - {name: end, end: true, outputs: [{event: "
+                                                 "StartTimer, fields: {duration_s: soon}}]}")),
             "builtin:test/fieldtype.yaml:6:79: error: field 'duration_s' of StartTimer must be a "
             "number, got 'soon'\n");
 }
@@ -157,8 +161,9 @@ TEST(Validation, FieldConstantOfTheWrongType) {
 TEST(Validation, FieldVariableOfTheWrongType) {
   const std::string text =
       with_line(3, "variables: {spot: {type: point}}",
-                with_line(6, "  - {name: end, end: true, outputs: [{event: AllocationRequest, "
-                             "fields: {locations: $spot}}]}"));
+                with_line(6,
+                          "  - {name: end, end: true, outputs: [{event: AllocationRequest, "
+                          "fields: {locations: $spot}}]}"));
   EXPECT_EQ(messages("fieldvar.yaml", text),
             "builtin:test/fieldvar.yaml:6:85: error: field 'locations' of AllocationRequest has "
             "type points but variable 'spot' has type point\n");
@@ -167,16 +172,18 @@ TEST(Validation, FieldVariableOfTheWrongType) {
 TEST(Validation, WrittenVariableOfTheWrongType) {
   const std::string text =
       with_line(3, "variables: {spot: {type: point}}",
-                with_line(9, "    inputs: [{event: OperatorCreatedLocations, writes: {locations: "
-                             "spot}}]"));
+                with_line(9,
+                          "    inputs: [{event: OperatorCreatedLocations, writes: {locations: "
+                          "spot}}]"));
   EXPECT_EQ(messages("writes.yaml", text),
             "builtin:test/writes.yaml:9:68: error: field 'locations' of OperatorCreatedLocations "
             "has type points but variable 'spot' has type point\n");
 }
 
 TEST(Validation, UnknownField) {
-  EXPECT_EQ(messages("nofield.yaml", with_line(6, "  - {name: end, end: true, outputs: [{event: "
-                                                  "StartTimer, fields: {duration: 3}}]}")),
+  EXPECT_EQ(messages("nofield.yaml", with_line(6,
+                                               "  - {name: end, end: true, outputs: [{event: "
+                                               "StartTimer, fields: {duration: 3}}]}")),
             "builtin:test/nofield.yaml:6:67: error: StartTimer has no field 'duration'\n"
             "  hint: did you mean 'duration_s'?\n");
 }
@@ -195,7 +202,8 @@ TEST(Validation, BadRequirements) {
 }
 
 TEST(Validation, RelevantTokensWithoutInputEvents) {
-  EXPECT_EQ(messages("rt.yaml", with_line(9, "    inputs: []", with_line(11, "    to: {end: take all RT}"))),
+  EXPECT_EQ(messages("rt.yaml",
+                     with_line(9, "    inputs: []", with_line(11, "    to: {end: take all RT}"))),
             "builtin:test/rt.yaml:8:5: error: transition 'go' uses relevant tokens (RT) but has "
             "no input events to name them\n");
 }
@@ -207,9 +215,10 @@ TEST(Validation, SubMissionTokensWithoutSubMission) {
 }
 
 TEST(Validation, MissingSubMissionFile) {
-  EXPECT_EQ(messages("nosub.yaml",
-                     with_line(5, "  - {name: start, start: true, submissions: [missing.yaml]}")),
-            "builtin:test/nosub.yaml:5:46: error: cannot read plan file 'builtin:test/missing.yaml'\n");
+  EXPECT_EQ(
+      messages("nosub.yaml",
+               with_line(5, "  - {name: start, start: true, submissions: [missing.yaml]}")),
+      "builtin:test/nosub.yaml:5:46: error: cannot read plan file 'builtin:test/missing.yaml'\n");
 }
 
 TEST(Validation, IncludeCycle) {
@@ -230,14 +239,15 @@ TEST(Validation, InheritedVariableMissingOrMistypedInParent) {
   EXPECT_EQ(messages("parent_lacks.yaml", include),
             "builtin:test/parent_lacks.yaml:5:46: error: sub-mission 'child_inherits.yaml' "
             "inherits variable 'paths' but plan 'v' has no such variable\n");
-  EXPECT_EQ(messages("parent_wrong.yaml", with_line(3, "variables: {paths: {type: points}}", include)),
-            "builtin:test/parent_wrong.yaml:5:46: error: sub-mission 'child_inherits.yaml' "
-            "inherits variable 'paths' as proxy_paths but plan 'v' declares it points\n");
+  EXPECT_EQ(
+      messages("parent_wrong.yaml", with_line(3, "variables: {paths: {type: points}}", include)),
+      "builtin:test/parent_wrong.yaml:5:46: error: sub-mission 'child_inherits.yaml' "
+      "inherits variable 'paths' as proxy_paths but plan 'v' declares it points\n");
 }
 
 TEST(Validation, UnknownTask) {
-  EXPECT_EQ(messages("notask.yaml",
-                     with_line(3, "tasks: [north]", with_line(11, "    to: {end: take 1 task:nroth}"))),
+  EXPECT_EQ(messages("notask.yaml", with_line(3, "tasks: [north]",
+                                              with_line(11, "    to: {end: take 1 task:nroth}"))),
             "builtin:test/notask.yaml:11:15: error: unknown task 'nroth'\n"
             "  hint: did you mean 'north'?\n");
 }
@@ -249,14 +259,16 @@ TEST(Validation, VariableDeclarations) {
   EXPECT_EQ(messages("varscope.yaml", with_line(3, "variables: {a: {type: point, scope: world}}")),
             "builtin:test/varscope.yaml:3:37: error: unknown variable scope 'world'\n"
             "  hint: scopes are local, inherited and global\n");
-  EXPECT_EQ(messages("varproxies.yaml", with_line(3, "variables: {a: {type: proxies, initial: [b0]}}")),
-            "builtin:test/varproxies.yaml:3:41: error: initial value of variable 'a' has type "
-            "proxies, which only exists at run time and cannot be a constant\n"
-            "  hint: use a variable ($name) written by an input event\n");
+  EXPECT_EQ(
+      messages("varproxies.yaml", with_line(3, "variables: {a: {type: proxies, initial: [b0]}}")),
+      "builtin:test/varproxies.yaml:3:41: error: initial value of variable 'a' has type "
+      "proxies, which only exists at run time and cannot be a constant\n"
+      "  hint: use a variable ($name) written by an input event\n");
 }
 
 TEST(Validation, GlobalVariableWithTwoTypes) {
-  testing::add_file("global_b.yaml", with_line(3, "variables: {home: {type: points, scope: global}}"));
+  testing::add_file("global_b.yaml",
+                    with_line(3, "variables: {home: {type: points, scope: global}}"));
   const std::string text =
       with_line(3, "variables: {home: {type: point, scope: global}}",
                 with_line(6, "  - {name: end, end: true, submissions: [global_b.yaml]}"));
@@ -270,9 +282,10 @@ TEST(Validation, BadMarkup) {
                      with_line(9, "    inputs: [{event: CheckReturn, markup: {trigger: later}}]")),
             "builtin:test/markup.yaml:9:53: error: markup trigger must be never, timeout or "
             "immediately\n");
-  EXPECT_EQ(messages("markup2.yaml",
-                     with_line(9, "    inputs: [{event: CheckReturn, markup: {trigger: timeout}}]")),
-            "builtin:test/markup2.yaml:9:43: error: markup trigger 'timeout' needs timeout_s > 0\n");
+  EXPECT_EQ(
+      messages("markup2.yaml",
+               with_line(9, "    inputs: [{event: CheckReturn, markup: {trigger: timeout}}]")),
+      "builtin:test/markup2.yaml:9:43: error: markup trigger 'timeout' needs timeout_s > 0\n");
 }
 
 TEST(Validation, WarningsUnreachableAndNoPathToAnEnd) {
@@ -286,20 +299,23 @@ TEST(Validation, WarningsUnreachableAndNoPathToAnEnd) {
 }
 
 TEST(Validation, WarningBatteryCriticalHandling) {
-  EXPECT_EQ(messages("warn_battery.yaml", with_line(5, "  - {name: start, start: true, outputs: "
-                                                       "[{event: ProxyGotoPoint, fields: {point: "
-                                                       "[1, 2]}}]}")),
+  EXPECT_EQ(messages("warn_battery.yaml", with_line(5,
+                                                    "  - {name: start, start: true, outputs: "
+                                                    "[{event: ProxyGotoPoint, fields: {point: "
+                                                    "[1, 2]}}]}")),
             "builtin:test/warn_battery.yaml:5:5: warning: boats can be in place 'start' "
             "(ProxyGotoPoint) without any BatteryCritical handling\n"
             "  hint: add a transition on BatteryCritical or a proxy interrupt "
             "(ProxyInterruptReceived), or `suppress: [no_battery_handling]`\n");
   EXPECT_EQ(messages("warn_suppressed.yaml",
-                     with_line(5, "  - {name: start, start: true, suppress: [no_battery_handling], "
-                                  "outputs: [{event: ProxyGotoPoint, fields: {point: [1, 2]}}]}")),
+                     with_line(5,
+                               "  - {name: start, start: true, suppress: [no_battery_handling], "
+                               "outputs: [{event: ProxyGotoPoint, fields: {point: [1, 2]}}]}")),
             "");
   EXPECT_EQ(messages("warn_handled.yaml",
-                     with_line(5, "  - {name: start, start: true, outputs: [{event: ProxyGotoPoint, "
-                                  "fields: {point: [1, 2]}}]}",
+                     with_line(5,
+                               "  - {name: start, start: true, outputs: [{event: ProxyGotoPoint, "
+                               "fields: {point: [1, 2]}}]}",
                                with_line(9, "    inputs: [BatteryCritical]"))),
             "");
   EXPECT_EQ(messages("warn_bad_id.yaml",
@@ -312,8 +328,8 @@ TEST(Validation, RepositoryPlansAreClean) {
   for (const char* file :
        {"clv_standard.yaml", "clv_interrupts.yaml", "assemble.yaml", "recharge.yaml"}) {
     DiagnosticSink sink;
-    auto lib = load_plan(std::string(FLOTILLA_SOURCE_DIR) + "/plans/" + file, testing::catalogue(),
-                         sink);
+    auto lib =
+        load_plan(std::string(FLOTILLA_SOURCE_DIR) + "/plans/" + file, testing::catalogue(), sink);
     EXPECT_TRUE(lib) << file;
     EXPECT_EQ(testing::diagnostics_text(sink), "") << file;
   }
