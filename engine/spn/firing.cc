@@ -487,7 +487,7 @@ void Runtime::emit(InstanceId id, int place, const OutputEventSpec& spec,
     }
     ev->fields.push_back(std::move(f));
   }
-  state_.outputs[ev->id] = OutputInfo{id, place};
+  state_.outputs[ev->id] = OutputInfo{id, place, entry.id};
   entry.outputs.push_back(ev->id);
   if (options_.record) {
     Record r;

@@ -414,13 +414,32 @@ void Runtime::deliver(const std::shared_ptr<const InputEvent>& event, ClassId cl
       const InstanceState& s = inst(info.instance);
       const PlaceSpec& place = plan_of(s).places[static_cast<std::size_t>(info.place)];
       auto slots = place.reply_slots.find(class_id);
-      if (s.status == InstanceStatus::kRunning && slots != place.reply_slots.end()) {
+      // A reply does not speak for a proxy whose token is in the place only from a later entry:
+      // a late answer for a boat that was interrupted and has come back (with a new output
+      // event) does not count for its new visit.
+      static const std::vector<PlacedToken> kNoTokens;
+      const auto& placed =
+          s.places.empty() ? kNoTokens : s.places[static_cast<std::size_t>(info.place)].tokens;
+      std::vector<ProxyId> proxies;
+      proxies.reserve(ev.relevant_proxies.size());
+      for (ProxyId p : ev.relevant_proxies) {
+        bool present = false;
+        bool from_cause = false;
+        for (const PlacedToken& t : placed) {
+          if (t.token.kind != TokenKind::kProxy || t.token.proxy != p) continue;
+          present = true;
+          from_cause = from_cause || t.entry == info.entry;
+        }
+        if (!present || from_cause) proxies.push_back(p);
+      }
+      const bool speaks = ev.relevant_proxies.empty() || !proxies.empty();
+      if (s.status == InstanceStatus::kRunning && speaks && slots != place.reply_slots.end()) {
         for (auto [t, slot] : slots->second) {
           const InputEventSpec& spec = plan_of(s)
                                            .transitions[static_cast<std::size_t>(t)]
                                            .inputs[static_cast<std::size_t>(slot)];
           if (!where_matches(spec, ev)) continue;
-          receive(info.instance, t, slot, ev);
+          receive(info.instance, t, slot, ev, proxies);
           ++matched;
         }
       }
@@ -439,7 +458,8 @@ void Runtime::deliver(const std::shared_ptr<const InputEvent>& event, ClassId cl
                                        .inputs[static_cast<std::size_t>(k.slot)];
       if (where_matches(spec, ev)) hits.push_back(k);
     }
-    for (const SlotKey& k : hits) receive(k.instance, k.transition, k.slot, ev);
+    for (const SlotKey& k : hits)
+      receive(k.instance, k.transition, k.slot, ev, ev.relevant_proxies);
     matched = static_cast<int>(hits.size());
   }
   Record r;
@@ -464,11 +484,12 @@ void insert_sorted(std::vector<T>& v, const std::vector<T>& add) {
 }
 }  // namespace
 
-void Runtime::receive(InstanceId id, int transition, int slot, const InputEvent& ev) {
+void Runtime::receive(InstanceId id, int transition, int slot, const InputEvent& ev,
+                      const std::vector<ProxyId>& proxies) {
   InstanceState& s = inst(id);
   SlotState& st = s.slots[static_cast<std::size_t>(transition)][static_cast<std::size_t>(slot)];
   st.received = true;
-  insert_sorted(st.proxies, ev.relevant_proxies);
+  insert_sorted(st.proxies, proxies);
   insert_sorted(st.tasks, ev.relevant_tasks);
   const InputEventSpec& spec = plan_of(s)
                                    .transitions[static_cast<std::size_t>(transition)]

@@ -132,7 +132,8 @@ class Runtime {
   Value& var_slot(InstanceState& s, int variable);
   void deliver(const std::shared_ptr<const InputEvent>& event, ClassId class_id);
   bool where_matches(const InputEventSpec& spec, const InputEvent& ev) const;
-  void receive(InstanceId id, int transition, int slot, const InputEvent& ev);
+  void receive(InstanceId id, int transition, int slot, const InputEvent& ev,
+               const std::vector<ProxyId>& proxies);
   void run_commands();
   void drain();
   void record(Record r);

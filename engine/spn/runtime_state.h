@@ -85,6 +85,7 @@ struct InstanceState {
 struct OutputInfo {
   InstanceId instance = 0;
   int place = -1;
+  std::uint64_t entry = 0;  // the batch of tokens whose entering sent it
 };
 
 struct SlotKey {

@@ -108,6 +108,21 @@ TEST_F(ClvInterrupts, GeneralInterruptTakesEveryBoatAndReturnsThem) {
   EXPECT_EQ(h.rt.status(m), InstanceStatus::kCompleted);
 }
 
+TEST_F(ClvInterrupts, ALateReplyForAnInterruptedBoatDoesNotCountForItsNewVisit) {
+  const OutputId exec = h.last("ProxyExecutePath").id;
+  h.reply("ProxyInterruptReceived", h.last("ProxyInterrupt").id, {b1});
+  h.reply("ProxyPathCompleted", h.last("ProxyGotoPoint").id, {b1});
+  h.rt.advance_to(100.0);  // recharged: b1 is back in execute with a new ProxyExecutePath
+  ASSERT_EQ(h.marking(m, "execute"), "P:b0 P:b2 P:b1");
+  h.reply("ProxyPathCompleted", exec, {b1});  // answers the old order b1 no longer follows
+  EXPECT_EQ(h.rt.records().back().count, 0);
+  h.reply("ProxyPathCompleted", exec, {b0});
+  h.reply("ProxyPathCompleted", exec, {b2});
+  EXPECT_EQ(h.rt.status(m), InstanceStatus::kRunning) << "b1 has not finished its resumed path";
+  h.reply("ProxyPathCompleted", h.last("ProxyExecutePath").id, {b1});
+  EXPECT_EQ(h.rt.status(m), InstanceStatus::kCompleted);
+}
+
 TEST_F(ClvInterrupts, StaleRepliesFromBeforeTheInterruptDoNotMatch) {
   const OutputId exec = h.last("ProxyExecutePath").id;
   h.observe("OperatorInterruptReceived", {}, {{"name", Value::string("manned_boat")}}, m);
