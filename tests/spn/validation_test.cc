@@ -349,3 +349,26 @@ TEST(Validation, LoadOrThrowCarriesEveryMessage) {
 
 }  // namespace
 }  // namespace flotilla::spn
+
+namespace flotilla::spn {
+namespace {
+
+// The annotated example of docs/plan-format.md is a valid plan (loaded as if it were in plans/).
+TEST(Validation, DocumentationExampleIsValid) {
+  const std::string doc_path = std::string(FLOTILLA_SOURCE_DIR) + "/docs/plan-format.md";
+  auto doc = read_file(doc_path);
+  ASSERT_TRUE(doc) << doc_path;
+  const std::size_t begin = doc->find("```yaml\n");
+  ASSERT_NE(begin, std::string::npos);
+  const std::size_t end = doc->find("```\n", begin + 8);
+  ASSERT_NE(end, std::string::npos);
+  DiagnosticSink sink;
+  auto lib = load_plan_text(doc->substr(begin + 8, end - begin - 8),
+                            std::string(FLOTILLA_SOURCE_DIR) + "/plans/doc_example.yaml",
+                            testing::catalogue(), sink);
+  EXPECT_TRUE(lib);
+  EXPECT_EQ(testing::diagnostics_text(sink), "");
+}
+
+}  // namespace
+}  // namespace flotilla::spn
