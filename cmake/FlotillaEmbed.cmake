@@ -7,10 +7,12 @@ function(flotilla_embed)
   foreach(f ${ARG_FILES})
     list(APPEND abs_files ${PROJECT_SOURCE_DIR}/${f})
   endforeach()
+  string(REPLACE ";" "|" files_arg "${ARG_FILES}")
   add_custom_command(
     OUTPUT ${ARG_OUTPUT}
-    COMMAND ${CMAKE_COMMAND} -DOUT=${ARG_OUTPUT} -DROOT=${PROJECT_SOURCE_DIR} "-DFILES=${ARG_FILES}"
+    COMMAND ${CMAKE_COMMAND} -DOUT=${ARG_OUTPUT} -DROOT=${PROJECT_SOURCE_DIR} "-DFILES=${files_arg}"
             -P ${PROJECT_SOURCE_DIR}/cmake/embed_files.cmake
     DEPENDS ${abs_files} ${PROJECT_SOURCE_DIR}/cmake/embed_files.cmake
-    COMMENT "Embedding data files into ${ARG_OUTPUT}")
+    COMMENT "Embedding data files into ${ARG_OUTPUT}"
+    VERBATIM)
 endfunction()

@@ -3,6 +3,9 @@ file(GLOB FLOTILLA_COMMAND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}
 set(FLOTILLA_EMBEDDED_FILES
   worlds/lake.yaml
   worlds/river.yaml
+  worlds/bay.yaml
+  worlds/bay_current.csv
+  worlds/lake_windy.yaml
   models/airboat/airboat.urdf
   models/airboat/airboat.yaml
   models/airboat/meshes/hull.obj

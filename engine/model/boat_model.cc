@@ -10,6 +10,8 @@ BoatModel default_boat_model() {
   fan.name = "fan";
   m.actuators.layout = ActuatorLayout::kVectored;
   m.actuators.fans.push_back(fan);
+  // The collision box stands on the hull bottom.
+  m.collision_center_m = {0.0, 0.0, m.hull.bottom_z_m + 0.5 * m.collision_box_m.z()};
   return m;
 }
 

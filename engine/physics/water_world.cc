@@ -260,7 +260,7 @@ int WaterWorld::add_boat(std::shared_ptr<const model::BoatModel> model, const st
     shape.compound = std::make_unique<btCompoundShape>();
     btTransform child;
     child.setIdentity();
-    child.setOrigin(to_bt(Eigen::Vector3d(0.0, 0.0, m.hull.bottom_z_m + half.z()) - m.com_m));
+    child.setOrigin(to_bt(m.collision_center_m - m.com_m));
     shape.compound->addChildShape(child, shape.box.get());
   }
   Impl::Boat b;

@@ -1,0 +1,308 @@
+// Guidance and control laws of one boat.
+#include "engine/sim/boat_controller.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace flotilla::sim {
+namespace {
+
+// Path guidance.
+constexpr double kVelocityKp = 0.7;               // ground-velocity error gain of the guidance
+constexpr double kMaxCorrection_rad = 0.9;        // largest bow offset from the desired track
+constexpr double kFullCorrectionSpeed_mps = 1.2;  // below this the offset limit shrinks
+constexpr double kVelocityKi = 0.1;               // per s
+constexpr double kVelocityIntegralLimit_mps = 0.6;
+// Speed and turning.
+constexpr double kSpeedIntegralLimit = 0.3;  // fraction of full fan speed
+constexpr double kSpeedKi = 0.15;            // per (m/s s)
+constexpr double kTurnFanFraction = 0.6;     // fan fraction kept for turning on the spot
+constexpr double kTurnFullError_rad = 1.0;   // ... reached at this heading error
+constexpr double kMaxVector_rad = 10.0;      // servo command limit outside station holds (none)
+// Station keeping: engage at radius - hysteresis; release within kStationOffFraction of the
+// radius with the bow into the current; hold with the bow into the drift.
+constexpr double kStationOffFraction = 0.4;
+constexpr double kDriftFilter_s = 3.0;        // low-pass of the drift velocity, motors off
+constexpr double kDriftSettle_s = 5.0;        // wait this long after the motors stop
+constexpr double kMinDrift_mps = 0.05;        // below this there is no current to hold against
+constexpr double kHoldPositionGain_ps = 0.3;  // wanted speed towards the point per m
+constexpr double kHoldMaxSpeed_mps = 0.8;
+constexpr double kHoldMaxOffset_rad = 0.15;  // largest bow angle off the current
+constexpr double kHoldMaxVector_rad =
+    0.15;                                   // servo limit: a hard-over fan shoves the hull sideways
+constexpr double kHoldIdleAngle_rad = 1.9;  // wanted motion this far off upstream: let it drift
+constexpr double kReleaseHeading_rad = 0.15;  // release only with the bow this close to upstream
+
+double sgn(double v) {
+  return v < 0.0 ? -1.0 : 1.0;
+}
+
+}  // namespace
+
+const char* to_string(ControlMode m) {
+  switch (m) {
+    case ControlMode::kIdle:
+      return "idle";
+    case ControlMode::kGoto:
+      return "goto";
+    case ControlMode::kPath:
+      return "path";
+    case ControlMode::kStationKeep:
+      return "station_keep";
+  }
+  return "idle";
+}
+
+const char* to_string(ControlEventKind k) {
+  switch (k) {
+    case ControlEventKind::kWaypointReached:
+      return "WaypointReached";
+    case ControlEventKind::kPathCompleted:
+      return "PathCompleted";
+    case ControlEventKind::kGotoReached:
+      return "GotoReached";
+    case ControlEventKind::kStationEngaged:
+      return "StationKeepEngaged";
+    case ControlEventKind::kStationReleased:
+      return "StationKeepReleased";
+  }
+  return "Control";
+}
+
+BoatController::BoatController(const model::BoatModel& model) : model_(model) {}
+
+void BoatController::begin(ControlMode m) {
+  mode_ = m;
+  next_ = 0;
+  have_segment_start_ = false;
+  station_on_ = false;
+  speed_integral_ = 0.0;
+  velocity_integral_ = Vec2::Zero();
+  drift_mps_ = Vec2::Zero();
+  released_s_ = kDriftSettle_s;
+}
+
+void BoatController::follow_path(std::vector<Vec2> waypoints, std::optional<double> speed_mps,
+                                 std::optional<double> radius_m) {
+  begin(waypoints.empty() ? ControlMode::kIdle : ControlMode::kPath);
+  path_ = std::move(waypoints);
+  speed_mps_ = speed_mps.value_or(model_.control.cruise_speed_mps);
+  radius_m_ = radius_m.value_or(model_.control.acceptance_radius_m);
+}
+
+void BoatController::go_to(const Vec2& point, std::optional<double> speed_mps,
+                           std::optional<double> radius_m) {
+  begin(ControlMode::kGoto);
+  path_ = {point};
+  speed_mps_ = speed_mps.value_or(model_.control.cruise_speed_mps);
+  radius_m_ = radius_m.value_or(model_.control.acceptance_radius_m);
+}
+
+void BoatController::station_keep(const Vec2& point, std::optional<double> radius_m) {
+  begin(ControlMode::kStationKeep);
+  path_.clear();
+  target_ = point;
+  radius_m_ = radius_m.value_or(model_.control.station_radius_m);
+  speed_mps_ = model_.control.cruise_speed_mps;
+}
+
+void BoatController::stop() {
+  // Keep the rest of the path: the path is dropped only by a new command.
+  if (mode_ == ControlMode::kPath || mode_ == ControlMode::kGoto) {
+    path_.erase(path_.begin(), path_.begin() + static_cast<std::ptrdiff_t>(next_));
+  } else {
+    path_.clear();
+  }
+  mode_ = ControlMode::kIdle;
+  next_ = 0;
+  station_on_ = false;
+  speed_integral_ = 0.0;
+}
+
+std::vector<Vec2> BoatController::remaining_path() const {
+  if (mode_ == ControlMode::kStationKeep) return {};
+  const std::size_t from = (mode_ == ControlMode::kIdle) ? 0 : next_;
+  return {path_.begin() + static_cast<std::ptrdiff_t>(std::min(from, path_.size())), path_.end()};
+}
+
+physics::ActuatorCommand BoatController::steer(const physics::BoatKinematics& k, const Vec2& from,
+                                               const Vec2& to, double speed_mps, double dt_s) {
+  const model::ControlParams& c = model_.control;
+  const Vec2 pos = k.position_m.head<2>();
+  // Line-of-sight guidance: aim at the point `lookahead` ahead of our projection on the segment.
+  const Vec2 seg = to - from;
+  const double len = seg.norm();
+  Vec2 aim = to;
+  if (len > 1e-6) {
+    const Vec2 dir = seg / len;
+    const double along = std::clamp((pos - from).dot(dir), 0.0, len);
+    const double ahead = along + c.lookahead_m;
+    aim = ahead >= len ? to : Vec2(from + dir * ahead);
+  }
+  const Vec2 to_aim = aim - pos;
+  const double dist = to_aim.norm();
+  const Vec2 dir =
+      dist > 1e-9 ? Vec2(to_aim / dist) : Vec2(std::cos(k.yaw_rad), std::sin(k.yaw_rad));
+
+  // Velocity-vector guidance: an air-boat skids (no keel), so steering the bow at the aim point
+  // leaves the track far off in turns and in cross-currents. Point the bow (the thrust) along the
+  // desired ground velocity plus a correction of the ground-velocity error, with a bounded integral
+  // that learns a steady cross-current; the correction turns the bow at most kMaxCorrection_rad off
+  // the track, less at low speed where it would only make the hull skid.
+  const Vec2 v_ground = k.velocity_world_mps.head<2>();
+  const Vec2 v_des = dir * speed_mps;
+  const double track = std::atan2(v_des.y(), v_des.x());
+  const Vec2 v_err = v_des - v_ground;
+  velocity_integral_ += v_err * (kVelocityKi * dt_s);
+  if (velocity_integral_.norm() > kVelocityIntegralLimit_mps) {
+    velocity_integral_ *= kVelocityIntegralLimit_mps / velocity_integral_.norm();
+  }
+  const Vec2 push = v_des + kVelocityKp * v_err + velocity_integral_;
+  const double cap = kMaxCorrection_rad * std::min(1.0, speed_mps / kFullCorrectionSpeed_mps);
+  const double heading_d =
+      track + std::clamp(wrap_angle(std::atan2(push.y(), push.x()) - track), -cap, cap);
+  return actuate(k, heading_d, speed_mps, dt_s);
+}
+
+physics::ActuatorCommand BoatController::actuate(const physics::BoatKinematics& k, double heading_d,
+                                                 double speed_mps, double dt_s) {
+  const model::ControlParams& c = model_.control;
+  const double err = wrap_angle(heading_d - k.yaw_rad);
+  const double yaw_rate = k.angular_body_radps.z();
+  const double turn = c.heading_kp * err - c.heading_kd * yaw_rate;
+
+  // Speed: slow down for large heading errors and near the end of a goto.
+  double u_d = speed_mps * std::max(0.15, std::cos(std::clamp(err, -1.5, 1.5)));
+  const model::Fan& fan = model_.actuators.fans.front();
+  const double n_fans = model_.actuators.layout == model::ActuatorLayout::kDifferential ? 2.0 : 1.0;
+  const double thrust_ff = model_.hydro.x_u * u_d + model_.hydro.x_uu * u_d * u_d;
+  const double frac_ff = physics::fan_speed_for_thrust(fan, thrust_ff / n_fans) / fan.max_speed_rps;
+  const double speed_err = u_d - k.velocity_body_mps.x();
+  speed_integral_ = std::clamp(speed_integral_ + kSpeedKi * speed_err * dt_s, -kSpeedIntegralLimit,
+                               kSpeedIntegralLimit);
+  double frac = std::clamp(frac_ff + c.speed_kp * speed_err + speed_integral_, 0.0, 1.0);
+  // An air-boat turns with its fan: keep enough thrust to turn when the heading is far off.
+  frac = std::max(frac, kTurnFanFraction * std::min(1.0, std::abs(err) / kTurnFullError_rad));
+
+  physics::ActuatorCommand cmd;
+  if (model_.actuators.layout == model::ActuatorLayout::kVectored) {
+    // Yaw moment of a fan at x_f: x_f T sin(delta): the servo angle's sign follows the fan's side.
+    cmd.fan_fraction[0] = frac;
+    cmd.vector_angle_rad =
+        sgn(fan.position_m.x()) * std::clamp(turn, -max_vector_rad_, max_vector_rad_);
+  } else {
+    // Right fan (negative y) stronger turns left.
+    const bool first_is_left = model_.actuators.fans[0].position_m.y() > 0.0;
+    const double diff = std::clamp(0.5 * turn, -1.0, 1.0) * std::max(frac, 0.3);
+    const double left = std::clamp(frac - diff, 0.0, 1.0);
+    const double right = std::clamp(frac + diff, 0.0, 1.0);
+    cmd.fan_fraction[0] = first_is_left ? left : right;
+    cmd.fan_fraction[1] = first_is_left ? right : left;
+  }
+  return cmd;
+}
+
+physics::ActuatorCommand BoatController::update(const physics::BoatKinematics& k, double dt_s,
+                                                std::vector<ControlEvent>& events) {
+  const Vec2 pos = k.position_m.head<2>();
+  if (!have_segment_start_) {
+    segment_start_ = pos;
+    have_segment_start_ = true;
+  }
+  switch (mode_) {
+    case ControlMode::kIdle:
+      return {};
+    case ControlMode::kPath:
+    case ControlMode::kGoto: {
+      while (next_ < path_.size() && (path_[next_] - pos).norm() <= radius_m_) {
+        if (mode_ == ControlMode::kPath) {
+          events.push_back({ControlEventKind::kWaypointReached, static_cast<int>(next_)});
+        }
+        segment_start_ = path_[next_];
+        ++next_;
+      }
+      if (next_ >= path_.size()) {
+        events.push_back({mode_ == ControlMode::kPath ? ControlEventKind::kPathCompleted
+                                                      : ControlEventKind::kGotoReached,
+                          static_cast<int>(path_.size())});
+        path_.clear();
+        mode_ = ControlMode::kIdle;
+        next_ = 0;
+        return {};
+      }
+      double speed = speed_mps_;
+      if (mode_ == ControlMode::kGoto || next_ + 1 == path_.size()) {
+        // Ease in to the last point so it is not overshot.
+        speed = std::min(speed, std::max(0.4, 0.35 * (path_[next_] - pos).norm()));
+      }
+      return steer(k, segment_start_, path_[next_], speed, dt_s);
+    }
+    case ControlMode::kStationKeep: {
+      const double d = (target_ - pos).norm();
+      const double on_at = std::max(0.0, radius_m_ - model_.control.station_hysteresis_m);
+      if (!station_on_) {
+        // Once the boat's own way has died down, its ground velocity is the current: remember it.
+        released_s_ += dt_s;
+        if (released_s_ >= kDriftSettle_s) {
+          const Vec2 v = k.velocity_world_mps.head<2>();
+          drift_mps_ += std::min(1.0, dt_s / kDriftFilter_s) * (v - drift_mps_);
+        }
+      }
+      if (!station_on_ && d > on_at) {
+        station_on_ = true;
+        speed_integral_ = 0.0;
+        velocity_integral_ = Vec2::Zero();
+        events.push_back({ControlEventKind::kStationEngaged, 0});
+      } else if (station_on_ && d < kStationOffFraction * radius_m_ && bow_into_drift(k)) {
+        station_on_ = false;
+        released_s_ = 0.0;
+        events.push_back({ControlEventKind::kStationReleased, 0});
+      }
+      if (!station_on_) return {};
+      // Gentle vectoring while holding: a hard-over fan pushes the hull sideways as it turns it.
+      max_vector_rad_ = kHoldMaxVector_rad;
+      const physics::ActuatorCommand cmd = hold(k, dt_s);
+      max_vector_rad_ = kMaxVector_rad;
+      return cmd;
+    }
+  }
+  return {};
+}
+
+bool BoatController::bow_into_drift(const physics::BoatKinematics& k) const {
+  // Released only with the bow into the current, so the next correction starts straight ahead.
+  if (drift_mps_.norm() <= kMinDrift_mps) return true;
+  const double up = std::atan2(-drift_mps_.y(), -drift_mps_.x());
+  return std::abs(wrap_angle(k.yaw_rad - up)) < kReleaseHeading_rad;
+}
+
+physics::ActuatorCommand BoatController::hold(const physics::BoatKinematics& k, double dt_s) {
+  // The bow into the drift (the current), small heading offsets for the lateral error, and the
+  // fan speed for the along-current error: the way a boat holds station without skidding around.
+  const Vec2 pos = k.position_m.head<2>();
+  const Vec2 to_target = target_ - pos;
+  if (drift_mps_.norm() <= kMinDrift_mps) {
+    const double d = to_target.norm();
+    return steer(k, pos, target_, std::clamp(0.3 * d, 0.25, std::min(1.0, speed_mps_)), dt_s);
+  }
+  // Wanted ground velocity towards the point; through the water that is v_des - current.
+  const Vec2 upstream = -drift_mps_.normalized();
+  Vec2 v_des = kHoldPositionGain_ps * to_target;
+  if (v_des.norm() > kHoldMaxSpeed_mps) v_des *= kHoldMaxSpeed_mps / v_des.norm();
+  const Vec2 v_water = v_des - drift_mps_;
+  const double up = std::atan2(upstream.y(), upstream.x());
+  const double off = wrap_angle(std::atan2(v_water.y(), v_water.x()) - up);
+  if (std::abs(off) > kHoldIdleAngle_rad) return {};  // the current brings it back: motors idle
+  const double heading_d = up + std::clamp(off, -kHoldMaxOffset_rad, kHoldMaxOffset_rad);
+  const double speed = std::min(v_water.norm(), std::min(1.0, speed_mps_));
+  return actuate(k, heading_d, speed, dt_s);
+}
+
+void BoatController::append_state(std::vector<double>& out) const {
+  out.insert(out.end(), {static_cast<double>(mode_), static_cast<double>(next_),
+                         static_cast<double>(path_.size()), segment_start_.x(), segment_start_.y(),
+                         speed_integral_, velocity_integral_.x(), velocity_integral_.y(),
+                         station_on_ ? 1.0 : 0.0});
+}
+
+}  // namespace flotilla::sim

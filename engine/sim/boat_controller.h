@@ -1,0 +1,91 @@
+// Boat-level control, run at the control rate: path following through waypoints (line-of-sight
+// guidance with course-over-ground correction, heading PD, speed feed-forward + PI), go-to-point,
+// station keeping the way the real boats do it (motors off inside the radius, on when drifted out),
+// and stop. Produces actuator commands for the vectored or the differential fan layout.
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "engine/core/geometry.h"
+#include "engine/model/boat_model.h"
+#include "engine/physics/actuators.h"
+#include "engine/physics/water_world.h"
+
+namespace flotilla::sim {
+
+enum class ControlMode { kIdle, kGoto, kPath, kStationKeep };
+
+const char* to_string(ControlMode m);
+
+enum class ControlEventKind {
+  kWaypointReached,  // value = waypoint index
+  kPathCompleted,
+  kGotoReached,
+  kStationEngaged,   // station keeping switched the motors on (drifted out)
+  kStationReleased,  // ... and off again (back near the point)
+};
+
+struct ControlEvent {
+  ControlEventKind kind;
+  int index = 0;
+};
+
+const char* to_string(ControlEventKind k);
+
+class BoatController {
+ public:
+  explicit BoatController(const model::BoatModel& model);
+
+  // Follows `waypoints` in order from the current position. Speed and acceptance radius default to
+  // the model's cruise speed and acceptance radius.
+  void follow_path(std::vector<Vec2> waypoints, std::optional<double> speed_mps = {},
+                   std::optional<double> radius_m = {});
+  void go_to(const Vec2& point, std::optional<double> speed_mps = {},
+             std::optional<double> radius_m = {});
+  // Keeps the boat within `radius_m` (default: the model's station radius) of `point`.
+  void station_keep(const Vec2& point, std::optional<double> radius_m = {});
+  // Motors off; a path in progress is kept (remaining_path()) so a caller can resume it.
+  void stop();
+
+  // One control step: the command for the actuators now. Events are appended.
+  physics::ActuatorCommand update(const physics::BoatKinematics& k, double dt_s,
+                                  std::vector<ControlEvent>& events);
+
+  ControlMode mode() const { return mode_; }
+  // Waypoints not yet reached (for path and goto; empty otherwise).
+  std::vector<Vec2> remaining_path() const;
+  std::size_t next_waypoint() const { return next_; }
+  bool station_motors_on() const { return station_on_; }
+  const Vec2& target() const { return target_; }
+
+  // Every number of the controller's state, for determinism hashes.
+  void append_state(std::vector<double>& out) const;
+
+ private:
+  physics::ActuatorCommand steer(const physics::BoatKinematics& k, const Vec2& from, const Vec2& to,
+                                 double speed_mps, double dt_s);
+  physics::ActuatorCommand actuate(const physics::BoatKinematics& k, double heading_d,
+                                   double speed_mps, double dt_s);
+  physics::ActuatorCommand hold(const physics::BoatKinematics& k, double dt_s);
+  bool bow_into_drift(const physics::BoatKinematics& k) const;
+  void begin(ControlMode m);
+
+  model::BoatModel model_;
+  ControlMode mode_ = ControlMode::kIdle;
+  std::vector<Vec2> path_;
+  std::size_t next_ = 0;
+  Vec2 segment_start_{0.0, 0.0};
+  bool have_segment_start_ = false;
+  double speed_mps_ = 0.0;
+  double radius_m_ = 0.0;
+  Vec2 target_{0.0, 0.0};
+  bool station_on_ = false;
+  double speed_integral_ = 0.0;
+  Vec2 velocity_integral_{0.0, 0.0};  // integral of the ground-velocity error (m/s)
+  Vec2 drift_mps_{0.0, 0.0};          // station keeping: drift velocity seen with motors off
+  double released_s_ = 0.0;           // station keeping: time since the motors stopped
+  double max_vector_rad_ = 10.0;      // servo command limit of the current mode
+};
+
+}  // namespace flotilla::sim

@@ -1,0 +1,330 @@
+// The fixed-step loop: scripted commands, control-rate updates, physics, events.
+#include "engine/sim/simulation.h"
+
+#include <cmath>
+#include <cstring>
+#include <stdexcept>
+
+namespace flotilla::sim {
+
+const char* to_string(SimEventKind k) {
+  switch (k) {
+    case SimEventKind::kCommand:
+      return "Command";
+    case SimEventKind::kWaypointReached:
+      return "WaypointReached";
+    case SimEventKind::kPathCompleted:
+      return "PathCompleted";
+    case SimEventKind::kGotoReached:
+      return "GotoReached";
+    case SimEventKind::kStationEngaged:
+      return "StationKeepEngaged";
+    case SimEventKind::kStationReleased:
+      return "StationKeepReleased";
+    case SimEventKind::kBatteryLow:
+      return "BatteryLow";
+    case SimEventKind::kBatteryCritical:
+      return "BatteryCritical";
+    case SimEventKind::kBatteryEmpty:
+      return "BatteryEmpty";
+    case SimEventKind::kBatteryRecharged:
+      return "BatteryRecharged";
+    case SimEventKind::kCollisionBoat:
+      return "CollisionBoat";
+    case SimEventKind::kCollisionShore:
+      return "CollisionShore";
+  }
+  return "Event";
+}
+
+struct Simulation::BoatRuntime {
+  std::shared_ptr<const model::BoatModel> model;
+  BoatController controller;
+  Battery battery;
+  BoatStats stats;
+  Vec2 last_position{0.0, 0.0};
+  std::vector<ControlEvent> control_events;
+  std::vector<BatteryEvent> battery_events;
+};
+
+namespace {
+
+int divisor_for(double rate_hz, double dt_s) {
+  if (rate_hz <= 0.0) return 1;
+  return std::max(1, static_cast<int>(std::lround(1.0 / (rate_hz * dt_s))));
+}
+
+SimEventKind event_kind(ControlEventKind k) {
+  switch (k) {
+    case ControlEventKind::kWaypointReached:
+      return SimEventKind::kWaypointReached;
+    case ControlEventKind::kPathCompleted:
+      return SimEventKind::kPathCompleted;
+    case ControlEventKind::kGotoReached:
+      return SimEventKind::kGotoReached;
+    case ControlEventKind::kStationEngaged:
+      return SimEventKind::kStationEngaged;
+    case ControlEventKind::kStationReleased:
+      return SimEventKind::kStationReleased;
+  }
+  return SimEventKind::kCommand;
+}
+
+SimEventKind event_kind(BatteryEventKind k) {
+  switch (k) {
+    case BatteryEventKind::kLow:
+      return SimEventKind::kBatteryLow;
+    case BatteryEventKind::kCritical:
+      return SimEventKind::kBatteryCritical;
+    case BatteryEventKind::kEmpty:
+      return SimEventKind::kBatteryEmpty;
+  }
+  return SimEventKind::kBatteryLow;
+}
+
+}  // namespace
+
+Simulation::Simulation(world::ScenarioSpec scenario,
+                       std::vector<std::shared_ptr<const model::BoatModel>> boat_models,
+                       SimulationOptions options)
+    : scenario_(std::move(scenario)), options_(options), dt_s_(scenario_.sim.dt_s) {
+  if (!(dt_s_ > 0.0)) throw std::invalid_argument("simulation dt_s must be positive");
+  if (boat_models.size() != scenario_.boats.size()) {
+    throw std::invalid_argument("one boat model per scenario boat is required");
+  }
+  control_divisor_ = divisor_for(scenario_.sim.control_rate_hz, dt_s_);
+  duration_ticks_ = static_cast<Tick>(std::llround(scenario_.sim.duration_s / dt_s_));
+  const std::uint64_t seed = scenario_.sim.seed;
+  current_ = fields::CurrentField(scenario_.world.current);
+  wind_ = fields::WindField(scenario_.world.wind, RngStream(seed, "wind"));
+
+  physics::WaterWorldOptions wo;
+  wo.fidelity = scenario_.sim.fidelity;
+  wo.dt_s = dt_s_;
+  wo.apply_forces = !options_.bare_physics;
+  world_ = std::make_unique<physics::WaterWorld>(scenario_.world, wo, &current_, &wind_);
+
+  const double control_period_s = control_divisor_ * dt_s_;
+  boats_.reserve(scenario_.boats.size());
+  for (std::size_t i = 0; i < scenario_.boats.size(); ++i) {
+    const world::BoatSpec& spec = scenario_.boats[i];
+    const auto& m = boat_models[i];
+    if (!m) throw std::invalid_argument("missing boat model for boat '" + spec.name + "'");
+    physics::BoatPlacement p;
+    p.position_m = spec.position_m;
+    p.yaw_rad = spec.yaw_rad;
+    world_->add_boat(m, spec.name, p);
+    boats_.push_back(BoatRuntime{m,
+                                 BoatController(*m),
+                                 Battery(m->battery, spec.battery_fraction, control_period_s,
+                                         RngStream(seed, "battery/" + spec.name)),
+                                 {},
+                                 spec.position_m,
+                                 {},
+                                 {}});
+  }
+}
+
+Simulation::~Simulation() = default;
+
+void Simulation::emit(int boat, SimEventKind kind, std::string detail, double value) {
+  events_.push_back(SimEvent{tick_, time_s(), boat, kind, std::move(detail), value});
+}
+
+void Simulation::follow_path(int boat, std::vector<Vec2> waypoints, std::optional<double> speed_mps,
+                             std::optional<double> radius_m) {
+  const std::size_t n = waypoints.size();
+  boats_.at(static_cast<std::size_t>(boat))
+      .controller.follow_path(std::move(waypoints), speed_mps, radius_m);
+  emit(boat, SimEventKind::kCommand, "path", static_cast<double>(n));
+}
+
+void Simulation::go_to(int boat, const Vec2& point, std::optional<double> speed_mps,
+                       std::optional<double> radius_m) {
+  boats_.at(static_cast<std::size_t>(boat)).controller.go_to(point, speed_mps, radius_m);
+  emit(boat, SimEventKind::kCommand, "goto");
+}
+
+void Simulation::station_keep(int boat, const Vec2& point, std::optional<double> radius_m) {
+  boats_.at(static_cast<std::size_t>(boat)).controller.station_keep(point, radius_m);
+  emit(boat, SimEventKind::kCommand, "station_keep");
+}
+
+void Simulation::stop(int boat) {
+  boats_.at(static_cast<std::size_t>(boat)).controller.stop();
+  world_->set_command(boat, {});
+  emit(boat, SimEventKind::kCommand, "stop");
+}
+
+void Simulation::recharge(int boat, double fraction) {
+  BoatRuntime& b = boats_.at(static_cast<std::size_t>(boat));
+  b.battery.recharge(fraction);
+  world_->set_powered(boat, !b.battery.empty());
+  emit(boat, SimEventKind::kBatteryRecharged, {}, b.battery.level());
+}
+
+void Simulation::apply_due_commands() {
+  const auto& cmds = scenario_.commands;
+  while (next_command_ < cmds.size()) {
+    const world::CommandSpec& c = cmds[next_command_];
+    const Tick due = static_cast<Tick>(std::ceil(c.time_s / dt_s_ - 1e-9));
+    if (due > tick_) break;
+    ++next_command_;
+    const int b = boat_index(c.boat);
+    if (b < 0) continue;  // the loader rejects unknown boats; nothing to do here
+    switch (c.kind) {
+      case world::CommandKind::kPath:
+        follow_path(b, c.points_m, c.speed_mps, c.radius_m);
+        break;
+      case world::CommandKind::kGoto:
+        if (!c.points_m.empty()) go_to(b, c.points_m.front(), c.speed_mps, c.radius_m);
+        break;
+      case world::CommandKind::kStationKeep:
+        if (!c.points_m.empty()) station_keep(b, c.points_m.front(), c.radius_m);
+        break;
+      case world::CommandKind::kStop:
+        stop(b);
+        break;
+    }
+  }
+}
+
+void Simulation::control_step() {
+  if (hook_) hook_->on_control_tick(*this);
+  const double period = control_divisor_ * dt_s_;
+  for (std::size_t i = 0; i < boats_.size(); ++i) {
+    BoatRuntime& b = boats_[i];
+    const int id = static_cast<int>(i);
+    const physics::BoatKinematics k = world_->kinematics(id);
+    const Vec2 pos = k.position_m.head<2>();
+    const double moved = (pos - b.last_position).norm();
+    b.last_position = pos;
+    b.stats.distance_m += moved;
+
+    b.battery_events.clear();
+    b.battery.update(moved, world_->actuator_state(id).electrical_power_w, b.battery_events);
+    for (const BatteryEvent& e : b.battery_events) emit(id, event_kind(e.kind), {}, e.level);
+    world_->set_powered(id, !b.battery.empty());
+
+    b.control_events.clear();
+    const physics::ActuatorCommand cmd = b.controller.update(k, period, b.control_events);
+    for (const ControlEvent& e : b.control_events) {
+      if (e.kind == ControlEventKind::kWaypointReached) ++b.stats.waypoints_reached;
+      emit(id, event_kind(e.kind), {}, e.index);
+    }
+    world_->set_command(id, cmd);
+  }
+}
+
+void Simulation::step() {
+  events_.clear();
+  // 1. Scripted commands due at this tick.
+  apply_due_commands();
+  // 2. Plan hook, batteries and controllers at the control rate.
+  if (!options_.bare_physics && tick_ % control_divisor_ == 0) control_step();
+  // 3. Physics: wind gusts, then one Bullet step (forces in its pre-tick callback).
+  wind_.advance(dt_s_);
+  world_->step(time_s());
+  ++tick_;
+  // 4. Contacts begun during this step.
+  for (const physics::ContactBegin& c : world_->contacts_begun()) {
+    if (c.other >= 0) {
+      boats_[static_cast<std::size_t>(c.boat)].stats.collisions++;
+      boats_[static_cast<std::size_t>(c.other)].stats.collisions++;
+      emit(c.boat, SimEventKind::kCollisionBoat, world_->boat_name(c.other));
+    } else {
+      boats_[static_cast<std::size_t>(c.boat)].stats.collisions++;
+      emit(c.boat, SimEventKind::kCollisionShore, world_->static_name(-1 - c.other));
+    }
+  }
+  for (StepObserver* o : observers_) o->on_step(*this, events_);
+}
+
+bool Simulation::all_idle() const {
+  if (next_command_ < scenario_.commands.size()) return false;
+  for (const BoatRuntime& b : boats_) {
+    const ControlMode m = b.controller.mode();
+    if (m == ControlMode::kPath || m == ControlMode::kGoto) return false;
+  }
+  return true;
+}
+
+bool Simulation::finished() const {
+  if (tick_ >= duration_ticks_) return true;
+  return scenario_.sim.stop_when_idle && tick_ > 0 && all_idle();
+}
+
+int Simulation::boat_count() const {
+  return static_cast<int>(boats_.size());
+}
+
+int Simulation::boat_index(const std::string& name) const {
+  for (std::size_t i = 0; i < scenario_.boats.size(); ++i) {
+    if (scenario_.boats[i].name == name) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+const std::string& Simulation::boat_name(int boat) const {
+  return scenario_.boats.at(static_cast<std::size_t>(boat)).name;
+}
+
+const model::BoatModel& Simulation::boat_model(int boat) const {
+  return *boats_.at(static_cast<std::size_t>(boat)).model;
+}
+
+physics::BoatKinematics Simulation::kinematics(int boat) const {
+  return world_->kinematics(boat);
+}
+
+const physics::ActuatorState& Simulation::actuators(int boat) const {
+  return world_->actuator_state(boat);
+}
+
+const Battery& Simulation::battery(int boat) const {
+  return boats_.at(static_cast<std::size_t>(boat)).battery;
+}
+
+const BoatController& Simulation::controller(int boat) const {
+  return boats_.at(static_cast<std::size_t>(boat)).controller;
+}
+
+const BoatStats& Simulation::stats(int boat) const {
+  return boats_.at(static_cast<std::size_t>(boat)).stats;
+}
+
+void Simulation::append_state(std::vector<double>& out) const {
+  out.push_back(static_cast<double>(tick_));
+  world_->append_state(out);
+  out.insert(out.end(), {wind_.gust().x(), wind_.gust().y()});
+  for (const BoatRuntime& b : boats_) {
+    out.push_back(b.battery.level());
+    out.push_back(b.battery.energy_used_wh());
+    out.push_back(b.stats.distance_m);
+    b.controller.append_state(out);
+  }
+}
+
+std::uint64_t Simulation::state_hash() const {
+  std::vector<double> s;
+  append_state(s);
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  for (double v : s) {
+    std::uint64_t bits = 0;
+    std::memcpy(&bits, &v, sizeof bits);
+    for (int i = 0; i < 8; ++i) {
+      h ^= (bits >> (8 * i)) & 0xffU;
+      h *= 0x100000001b3ULL;
+    }
+  }
+  // RNG states are part of the state too.
+  for (const BoatRuntime& b : boats_) {
+    for (std::uint64_t w : b.battery.rng().state()) {
+      h ^= w;
+      h *= 0x100000001b3ULL;
+    }
+  }
+  return h;
+}
+
+}  // namespace flotilla::sim

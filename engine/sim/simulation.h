@@ -1,0 +1,127 @@
+// The fixed-step loop of one run. Integer ticks of dt; physics every tick; batteries and boat
+// controllers every `control_divisor` ticks; a hook for the plan runtime at the control rate.
+// Nothing reads a wall clock. One master seed; each subsystem draws from its own derived stream
+// ("wind", "battery/<boat>").
+//
+// Model/state split: the scenario and boat models never change during a run; everything that does
+// (poses, fans, batteries, controllers, RNG states) is reachable through state_hash() and
+// append_state().
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "engine/fields/current_field.h"
+#include "engine/fields/wind_field.h"
+#include "engine/model/boat_model.h"
+#include "engine/physics/water_world.h"
+#include "engine/sim/battery.h"
+#include "engine/sim/boat_controller.h"
+#include "engine/sim/sim_event.h"
+#include "engine/world/world_spec.h"
+
+namespace flotilla::sim {
+
+class Simulation;
+
+// Called at the control rate before the controllers run (the plan runtime's hook), and observers
+// called after every tick. Observers are attached from outside: the loop itself prints nothing.
+class ControlHook {
+ public:
+  virtual ~ControlHook() = default;
+  virtual void on_control_tick(Simulation& sim) = 0;
+};
+
+class StepObserver {
+ public:
+  virtual ~StepObserver() = default;
+  // After each tick, with the events of that tick.
+  virtual void on_step(const Simulation& sim, const std::vector<SimEvent>& events) = 0;
+};
+
+// Per-boat run statistics.
+struct BoatStats {
+  double distance_m = 0.0;  // horizontal path length, sampled at the control rate
+  int collisions = 0;       // contacts begun (boats and shores)
+  int waypoints_reached = 0;
+};
+
+struct SimulationOptions {
+  bool bare_physics = false;  // benchmark baseline: no forces, no controllers, no batteries
+};
+
+class Simulation {
+ public:
+  // One model per boat of the scenario, in order (boats may share a model).
+  Simulation(world::ScenarioSpec scenario,
+             std::vector<std::shared_ptr<const model::BoatModel>> boat_models,
+             SimulationOptions options = {});
+  ~Simulation();
+
+  // --- The command API (scripted commands, and later the plan runtime, call these) ---
+  void follow_path(int boat, std::vector<Vec2> waypoints, std::optional<double> speed_mps = {},
+                   std::optional<double> radius_m = {});
+  void go_to(int boat, const Vec2& point, std::optional<double> speed_mps = {},
+             std::optional<double> radius_m = {});
+  void station_keep(int boat, const Vec2& point, std::optional<double> radius_m = {});
+  void stop(int boat);
+  void recharge(int boat, double fraction = 1.0);
+
+  // --- Stepping ---
+  void step();  // one tick; throws physics::PhysicsError on divergence
+  void set_control_hook(ControlHook* hook) { hook_ = hook; }
+  void add_observer(StepObserver* observer) { observers_.push_back(observer); }
+
+  // --- Time ---
+  Tick tick() const { return tick_; }
+  double time_s() const { return static_cast<double>(tick_) * dt_s_; }
+  double dt_s() const { return dt_s_; }
+  int control_divisor() const { return control_divisor_; }
+  Tick duration_ticks() const { return duration_ticks_; }
+  bool finished() const;  // duration reached, or idle when the scenario asks to stop when idle
+  bool all_idle() const;  // every boat idle and no scripted command pending
+
+  // --- State ---
+  const world::ScenarioSpec& scenario() const { return scenario_; }
+  int boat_count() const;
+  int boat_index(const std::string& name) const;  // -1 when unknown
+  const std::string& boat_name(int boat) const;
+  const model::BoatModel& boat_model(int boat) const;
+  physics::BoatKinematics kinematics(int boat) const;
+  const physics::ActuatorState& actuators(int boat) const;
+  const Battery& battery(int boat) const;
+  const BoatController& controller(int boat) const;
+  const BoatStats& stats(int boat) const;
+  const fields::CurrentField& current() const { return current_; }
+  const fields::WindField& wind() const { return wind_; }
+  const std::vector<SimEvent>& last_events() const { return events_; }
+
+  // Every number of the dynamic state, and its FNV-1a hash (determinism checks).
+  void append_state(std::vector<double>& out) const;
+  std::uint64_t state_hash() const;
+
+ private:
+  struct BoatRuntime;
+  void apply_due_commands();
+  void control_step();
+  void emit(int boat, SimEventKind kind, std::string detail = {}, double value = 0.0);
+
+  world::ScenarioSpec scenario_;
+  SimulationOptions options_;
+  double dt_s_;
+  int control_divisor_;
+  Tick duration_ticks_;
+  Tick tick_ = 0;
+  fields::CurrentField current_;
+  fields::WindField wind_;
+  std::unique_ptr<physics::WaterWorld> world_;
+  std::vector<BoatRuntime> boats_;
+  std::size_t next_command_ = 0;
+  std::vector<SimEvent> events_;
+  ControlHook* hook_ = nullptr;
+  std::vector<StepObserver*> observers_;
+};
+
+}  // namespace flotilla::sim
