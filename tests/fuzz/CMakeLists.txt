@@ -1,14 +1,20 @@
-# libFuzzer targets (FLOTILLA_FUZZ=ON, clang): the plan loader and, for plans that load, a short run.
+# libFuzzer targets (FLOTILLA_FUZZ=ON, clang): the plan loader (and a short run of plans that load)
+# and the PNML importer.
 # The libraries under test get coverage instrumentation and the sanitizers; scripts/fuzz.sh runs them.
 set(FLOTILLA_FUZZ_FLAGS -fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
 foreach(lib flotilla_core flotilla_spn)
   target_compile_options(${lib} PRIVATE ${FLOTILLA_FUZZ_FLAGS})
 endforeach()
 
-add_executable(plan_loader_fuzzer plan_loader_fuzzer.cc)
-target_compile_options(plan_loader_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined -fno-omit-frame-pointer)
-target_link_options(plan_loader_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined)
-target_link_libraries(plan_loader_fuzzer PRIVATE flotilla::spn)
-target_include_directories(plan_loader_fuzzer PRIVATE ${PROJECT_SOURCE_DIR})
-target_compile_definitions(plan_loader_fuzzer PRIVATE FLOTILLA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-flotilla_warnings(plan_loader_fuzzer)
+function(flotilla_fuzzer name)
+  add_executable(${name} ${name}.cc)
+  target_compile_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined -fno-omit-frame-pointer)
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_libraries(${name} PRIVATE flotilla::spn)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE FLOTILLA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  flotilla_warnings(${name})
+endfunction()
+
+flotilla_fuzzer(plan_loader_fuzzer)
+flotilla_fuzzer(pnml_fuzzer)
