@@ -1,8 +1,8 @@
 # The default scenario of `flotilla run`: three air-boats survey a small lake.
 # A ~300 m x 200 m lake with one island and a light current drifting east-north-east. Each boat
 # sweeps one sector of the 30 measurement locations around the island (about 350 m of path at
-# 1.5 m/s), then alpha holds position at the recharge dock, bravo at the assembly point, and
-# charlie stops and drifts with the current. Format: docs/world-format.md.
+# 1.5 m/s); alpha ends at the recharge dock, bravo at the assembly point, and at 400 s charlie
+# stops and drifts with the current. Format: docs/world-format.md.
 format: flotilla-scenario/1
 name: lake
 description: three air-boats survey 30 locations around the island of a small lake
@@ -78,10 +78,10 @@ sim:
   record_rate_hz: 10
 
 commands:
-  - {boat: alpha, path: [L23, L17, L16, L30, L13, L14, L12, L7, L8, L1], speed_mps: 1.5, radius_m: 3}
-  - {boat: bravo, path: [L9, L2, L3, L10, L4, L5, L6, L11, L15, L28], speed_mps: 1.5, radius_m: 3}
+  - {boat: alpha, path: [L23, L17, L16, L30, L13, L14, L12, L7, L8, L1, dock], speed_mps: 1.5,
+     radius_m: 3}
+  - {boat: bravo, path: [L9, L2, L3, L10, L4, L5, L6, L11, L15, L28, gather], speed_mps: 1.5,
+     radius_m: 3}
   - {boat: charlie, path: [L22, L21, L20, L27, L26, L25, L19, L24, L29, L18], speed_mps: 1.5,
      radius_m: 3}
-  - {time_s: 360, boat: alpha, station_keep: dock, radius_m: 3}
-  - {time_s: 360, boat: bravo, station_keep: gather, radius_m: 3}
-  - {time_s: 360, boat: charlie, stop: true}
+  - {time_s: 400, boat: charlie, stop: true}

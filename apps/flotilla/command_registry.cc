@@ -33,9 +33,15 @@ void setup_all_commands(CLI::App& app) {
   for (auto& [order, setup] : r) setup(app);
 }
 
-void report_error(const std::string& message) { std::cerr << "flotilla: error: " << message << "\n"; }
-void set_exit_code(int code) { g_exit_code = code; }
-int exit_code() { return g_exit_code; }
+void report_error(const std::string& message) {
+  std::cerr << "flotilla: error: " << message << "\n";
+}
+void set_exit_code(int code) {
+  g_exit_code = code;
+}
+int exit_code() {
+  return g_exit_code;
+}
 
 void ensure_embedded_data() {
   static const bool done = [] {

@@ -18,16 +18,21 @@ constexpr double kSpeedIntegralLimit = 0.3;  // fraction of full fan speed
 constexpr double kSpeedKi = 0.15;            // per (m/s s)
 constexpr double kTurnFanFraction = 0.6;     // fan fraction kept for turning on the spot
 constexpr double kTurnFullError_rad = 1.0;   // ... reached at this heading error
-constexpr double kMaxVector_rad = 10.0;      // servo command limit outside station holds (none)
+constexpr double kMinTurnSpeedFactor = 0.15;
+constexpr double kMaxVector_rad = 10.0;  // servo command limit outside station holds (none)
+constexpr double kArriveGain_ps = 0.35;  // speed per m of distance when arriving at a point
+constexpr double kArriveMinSpeed_mps = 0.4;
 // Station keeping: engage at radius - hysteresis; release within kStationOffFraction of the
 // radius with the bow into the current; hold with the bow into the drift.
 constexpr double kStationOffFraction = 0.4;
 constexpr double kDriftFilter_s = 3.0;        // low-pass of the drift velocity, motors off
 constexpr double kDriftSettle_s = 5.0;        // wait this long after the motors stop
+constexpr double kDriftLearn_s = 15.0;        // coast this long near the point to learn the drift
 constexpr double kMinDrift_mps = 0.05;        // below this there is no current to hold against
 constexpr double kHoldPositionGain_ps = 0.3;  // wanted speed towards the point per m
 constexpr double kHoldMaxSpeed_mps = 0.8;
-constexpr double kHoldMaxOffset_rad = 0.15;  // largest bow angle off the current
+constexpr double kHoldReturnSpeed_mps = 0.8;  // speed limit coming back from far away
+constexpr double kHoldMaxOffset_rad = 0.15;   // largest bow angle off the current
 constexpr double kHoldMaxVector_rad =
     0.15;                                   // servo limit: a hard-over fan shoves the hull sideways
 constexpr double kHoldIdleAngle_rad = 1.9;  // wanted motion this far off upstream: let it drift
@@ -79,7 +84,7 @@ void BoatController::begin(ControlMode m) {
   speed_integral_ = 0.0;
   velocity_integral_ = Vec2::Zero();
   drift_mps_ = Vec2::Zero();
-  released_s_ = kDriftSettle_s;
+  released_s_ = 0.0;
 }
 
 void BoatController::follow_path(std::vector<Vec2> waypoints, std::optional<double> speed_mps,
@@ -172,7 +177,8 @@ physics::ActuatorCommand BoatController::actuate(const physics::BoatKinematics& 
   const double turn = c.heading_kp * err - c.heading_kd * yaw_rate;
 
   // Speed: slow down for large heading errors and near the end of a goto.
-  double u_d = speed_mps * std::max(0.15, std::cos(std::clamp(err, -1.5, 1.5)));
+  // Turn first, then go: the hull skids wide in fast turns.
+  double u_d = speed_mps * std::max(kMinTurnSpeedFactor, std::cos(std::clamp(err, -1.5, 1.5)));
   const model::Fan& fan = model_.actuators.fans.front();
   const double n_fans = model_.actuators.layout == model::ActuatorLayout::kDifferential ? 2.0 : 1.0;
   const double thrust_ff = model_.hydro.x_u * u_d + model_.hydro.x_uu * u_d * u_d;
@@ -233,7 +239,8 @@ physics::ActuatorCommand BoatController::update(const physics::BoatKinematics& k
       double speed = speed_mps_;
       if (mode_ == ControlMode::kGoto || next_ + 1 == path_.size()) {
         // Ease in to the last point so it is not overshot.
-        speed = std::min(speed, std::max(0.4, 0.35 * (path_[next_] - pos).norm()));
+        speed = std::min(
+            speed, std::max(kArriveMinSpeed_mps, kArriveGain_ps * (path_[next_] - pos).norm()));
       }
       return steer(k, segment_start_, path_[next_], speed, dt_s);
     }
@@ -248,12 +255,20 @@ physics::ActuatorCommand BoatController::update(const physics::BoatKinematics& k
           drift_mps_ += std::min(1.0, dt_s / kDriftFilter_s) * (v - drift_mps_);
         }
       }
-      if (!station_on_ && d > on_at) {
+      // Close to the point with no drift estimate yet: coast and learn the current first (a turn
+      // this close would only skid the hull around the point).
+      const bool learning =
+          drift_mps_.norm() <= kMinDrift_mps && released_s_ < kDriftLearn_s && d <= radius_m_;
+      if (!station_on_ && d > on_at && !learning) {
         station_on_ = true;
         speed_integral_ = 0.0;
         velocity_integral_ = Vec2::Zero();
+        segment_start_ = pos;
         events.push_back({ControlEventKind::kStationEngaged, 0});
-      } else if (station_on_ && d < kStationOffFraction * radius_m_ && bow_into_drift(k)) {
+      } else if (station_on_ && ((d < kStationOffFraction * radius_m_ && bow_into_drift(k)) ||
+                                 (d < on_at && drift_mps_.norm() <= kMinDrift_mps))) {
+        // Back near the point (with no current known yet: inside the engage distance, so the
+        // drift can be learned while coasting).
         station_on_ = false;
         released_s_ = 0.0;
         events.push_back({ControlEventKind::kStationReleased, 0});
@@ -277,13 +292,16 @@ bool BoatController::bow_into_drift(const physics::BoatKinematics& k) const {
 }
 
 physics::ActuatorCommand BoatController::hold(const physics::BoatKinematics& k, double dt_s) {
-  // The bow into the drift (the current), small heading offsets for the lateral error, and the
-  // fan speed for the along-current error: the way a boat holds station without skidding around.
+  // Far from the point, or with no current to hold against: come back along a fixed line, slowing
+  // down on arrival, as a go-to does. Close to it, hold with the bow into the drift (the current),
+  // small heading offsets and the fan speed: the way a boat holds station without skidding around.
   const Vec2 pos = k.position_m.head<2>();
   const Vec2 to_target = target_ - pos;
-  if (drift_mps_.norm() <= kMinDrift_mps) {
-    const double d = to_target.norm();
-    return steer(k, pos, target_, std::clamp(0.3 * d, 0.25, std::min(1.0, speed_mps_)), dt_s);
+  const double d = to_target.norm();
+  if (drift_mps_.norm() <= kMinDrift_mps || d > radius_m_) {
+    const double speed = std::min(
+        {speed_mps_, kHoldReturnSpeed_mps, std::max(kArriveMinSpeed_mps, kArriveGain_ps * d)});
+    return steer(k, segment_start_, target_, speed, dt_s);
   }
   // Wanted ground velocity towards the point; through the water that is v_des - current.
   const Vec2 upstream = -drift_mps_.normalized();

@@ -1,0 +1,215 @@
+// `flotilla bench`: real-time factor and microseconds per boat-step of the full model (forces,
+// controllers, batteries) next to a bare Bullet baseline of the same bodies, in one run, for
+// 1..1000 boats in both fidelities. Cases: bench/sim/sim_cases.h (shared with sim_bench).
+#include <algorithm>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <limits>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "apps/flotilla/command_registry.h"
+#include "bench/sim/sim_cases.h"
+#include "engine/core/diagnostics.h"
+
+namespace flotilla::cli {
+namespace {
+
+struct BenchOptions {
+  std::vector<int> boats{1, 10, 100, 1000};
+  std::string fidelity = "both";
+  double seconds = 10.0;
+  long max_boat_steps = 400000;
+  int rounds = 3;
+  std::string csv;
+  std::string model;
+};
+
+struct Timing {
+  double wall_s = std::numeric_limits<double>::infinity();  // best round
+  double median_wall_s = 0.0;
+};
+
+struct CaseResult {
+  world::Fidelity fidelity = world::Fidelity::kFull;
+  int boats = 0;
+  long steps = 0;  // timed steps per round
+  int rounds = 0;
+  Timing full, bare;
+  double rtf(const Timing& t) const { return steps * bench::dt_for(fidelity) / t.wall_s; }
+  double us_per_boat_step(const Timing& t) const { return t.wall_s * 1e6 / (steps * boats); }
+  double ratio() const { return full.wall_s / bare.wall_s; }
+};
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+// Steps per round: the requested simulated seconds, capped at max_boat_steps boat-steps in all
+// rounds together (so 1000 full-fidelity boats stay affordable), at least 10 per round.
+long steps_per_round(const BenchOptions& o, world::Fidelity f, int boats) {
+  const double dt = bench::dt_for(f);
+  long total = static_cast<long>(std::llround(o.seconds / dt));
+  total = std::min(total, o.max_boat_steps / boats);
+  return std::max(10L, total / o.rounds);
+}
+
+CaseResult run_case(const BenchOptions& o, const std::shared_ptr<const model::BoatModel>& model,
+                    world::Fidelity f, int boats) {
+  CaseResult r;
+  r.fidelity = f;
+  r.boats = boats;
+  r.rounds = o.rounds;
+  r.steps = steps_per_round(o, f, boats);
+  const long warm = std::max(1L, r.steps * o.rounds / 4);
+  const double dt = bench::dt_for(f);
+  const double travel_m =
+      model->control.cruise_speed_mps * static_cast<double>(warm + r.steps * o.rounds) * dt;
+  const double path_m = 1.5 * travel_m + 50.0;
+
+  auto full = bench::make_full(model, boats, f, path_m);
+  auto bare = bench::make_bare(model, boats, f, path_m);
+  for (long i = 0; i < warm; ++i) full->step();
+  for (long i = 0; i < warm; ++i) bare->step();
+  // Rounds alternate full and bare so both see the same machine load; the best round counts.
+  std::vector<double> wf, wb;
+  for (int k = 0; k < o.rounds; ++k) {
+    wf.push_back(bench::time_steps(r.steps, [&] { full->step(); }));
+    wb.push_back(bench::time_steps(r.steps, [&] { bare->step(); }));
+  }
+  r.full.wall_s = *std::min_element(wf.begin(), wf.end());
+  r.bare.wall_s = *std::min_element(wb.begin(), wb.end());
+  r.full.median_wall_s = median(wf);
+  r.bare.median_wall_s = median(wb);
+  return r;
+}
+
+void print_header(const std::string& model_name, const BenchOptions& o) {
+  std::printf("flotilla bench: model '%s', best of %d rounds per case (full and bare alternate)\n",
+              model_name.c_str(), o.rounds);
+  std::printf("full = forces + controllers + batteries; bare = same Bullet bodies, no forces\n\n");
+  std::printf("%-7s %-6s %6s %7s | %10s %10s | %10s %10s | %9s\n", "fidelity", "dt", "boats",
+              "steps", "full RTF", "full us/bs", "bare RTF", "bare us/bs", "full/bare");
+}
+
+void print_row(const CaseResult& r) {
+  const char* dt = r.fidelity == world::Fidelity::kFull ? "1/240" : "1/40";
+  std::printf("%-8s %-6s %6d %7ld | %9.1fx %10.3f | %9.1fx %10.3f | %8.2fx\n",
+              bench::fidelity_name(r.fidelity), dt, r.boats, r.steps, r.rtf(r.full),
+              r.us_per_boat_step(r.full), r.rtf(r.bare), r.us_per_boat_step(r.bare), r.ratio());
+  std::fflush(stdout);
+}
+
+void print_targets(const std::vector<CaseResult>& results) {
+  std::printf("\ntargets (issue 2):\n");
+  const CaseResult* worst = nullptr;
+  for (const CaseResult& r : results)
+    if (!worst || r.ratio() > worst->ratio()) worst = &r;
+  if (worst) {
+    std::printf("  full/bare per boat-step <= 2x: worst %.2fx (%s, %d boats) -> %s\n",
+                worst->ratio(), bench::fidelity_name(worst->fidelity), worst->boats,
+                worst->ratio() <= 2.0 ? "met" : "MISSED");
+  }
+  for (const CaseResult& r : results) {
+    if (r.fidelity == world::Fidelity::kFull && r.boats == 10) {
+      std::printf("  10 boats full fidelity >= 300x real time: %.1fx -> %s\n", r.rtf(r.full),
+                  r.rtf(r.full) >= 300.0 ? "met" : "MISSED");
+    }
+    if (r.fidelity == world::Fidelity::kPlanar && r.boats == 1000) {
+      std::printf("  1000 boats planar >= 50x real time: %.1fx -> %s\n", r.rtf(r.full),
+                  r.rtf(r.full) >= 50.0 ? "met" : "MISSED");
+    }
+  }
+}
+
+bool write_csv(const std::string& path, const std::vector<CaseResult>& results) {
+  std::ofstream out(path);
+  if (!out) return false;
+  out << "fidelity,dt_s,boats,steps_per_round,rounds,full_wall_s,full_median_wall_s,full_rtf,"
+         "full_us_per_boat_step,bare_wall_s,bare_median_wall_s,bare_rtf,bare_us_per_boat_step,"
+         "full_over_bare\n";
+  out.precision(6);
+  for (const CaseResult& r : results) {
+    out << bench::fidelity_name(r.fidelity) << ',' << bench::dt_for(r.fidelity) << ',' << r.boats
+        << ',' << r.steps << ',' << r.rounds << ',' << r.full.wall_s << ',' << r.full.median_wall_s
+        << ',' << r.rtf(r.full) << ',' << r.us_per_boat_step(r.full) << ',' << r.bare.wall_s << ','
+        << r.bare.median_wall_s << ',' << r.rtf(r.bare) << ',' << r.us_per_boat_step(r.bare) << ','
+        << r.ratio() << '\n';
+  }
+  return static_cast<bool>(out);
+}
+
+void run_bench(const BenchOptions& o) {
+  std::shared_ptr<const model::BoatModel> model;
+  std::string model_name = "built-in default";
+  try {
+    if (o.model.empty()) {
+      model = std::make_shared<const model::BoatModel>(model::default_boat_model());
+    } else {
+      ensure_embedded_data();
+      model = std::make_shared<const model::BoatModel>(model::load_boat_model(o.model));
+      model_name = o.model;
+    }
+  } catch (const LoadError& e) {
+    report_error(e.what());
+    set_exit_code(1);
+    return;
+  }
+  std::vector<world::Fidelity> fids;
+  if (o.fidelity != "planar") fids.push_back(world::Fidelity::kFull);
+  if (o.fidelity != "full") fids.push_back(world::Fidelity::kPlanar);
+
+  print_header(model_name, o);
+  std::vector<CaseResult> results;
+  try {
+    for (world::Fidelity f : fids) {
+      for (int n : o.boats) {
+        results.push_back(run_case(o, model, f, n));
+        print_row(results.back());
+      }
+    }
+  } catch (const physics::PhysicsError& e) {
+    report_error(e.what());
+    set_exit_code(1);
+    return;
+  }
+  print_targets(results);
+  if (!o.csv.empty() && !write_csv(o.csv, results)) {
+    report_error("cannot write --csv file '" + o.csv + "'");
+    set_exit_code(1);
+  }
+}
+
+CommandRegistration reg(90, [](CLI::App& app) {
+  auto opts = std::make_shared<BenchOptions>();
+  auto* sub = app.add_subcommand(
+      "bench", "Real-time factor and us per boat-step of the full model vs a bare Bullet baseline");
+  sub->add_option("--boats", opts->boats, "Boat counts, comma-separated")
+      ->delimiter(',')
+      ->check(CLI::Range(1, 100000))
+      ->capture_default_str();
+  sub->add_option("--fidelity", opts->fidelity, "full (dt 1/240 s), planar (dt 1/40 s) or both")
+      ->check(CLI::IsMember({"full", "planar", "both"}))
+      ->capture_default_str();
+  sub->add_option("--seconds", opts->seconds,
+                  "Simulated seconds per case (all rounds), capped by --max-boat-steps")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  sub->add_option("--max-boat-steps", opts->max_boat_steps,
+                  "Cap on boats x steps per case (keeps 1000 full-fidelity boats affordable)")
+      ->check(CLI::Range(1L, std::numeric_limits<long>::max()))
+      ->capture_default_str();
+  sub->add_option("--rounds", opts->rounds, "Timed rounds per case (full and bare alternate)")
+      ->check(CLI::Range(1, 100))
+      ->capture_default_str();
+  sub->add_option("--csv", opts->csv, "Also write the results as CSV rows to FILE");
+  sub->add_option("--model", opts->model, "Boat model URDF (default: the built-in default model)");
+  sub->callback([opts] { run_bench(*opts); });
+});
+
+}  // namespace
+}  // namespace flotilla::cli

@@ -1,0 +1,41 @@
+// Progress bar drawing.
+#include "apps/flotilla/progress_bar.h"
+
+#include <algorithm>
+#include <cstdio>
+
+namespace flotilla::cli {
+
+ProgressBar::ProgressBar(bool enabled, std::string label)
+    : enabled_(enabled),
+      label_(std::move(label)),
+      start_(std::chrono::steady_clock::now()),
+      last_(start_) {}
+
+void ProgressBar::update(double done, double total) {
+  if (!enabled_ || total <= 0.0) return;
+  const auto now = std::chrono::steady_clock::now();
+  if (drawn_ && now - last_ < std::chrono::milliseconds(100)) return;
+  last_ = now;
+  drawn_ = true;
+  const double f = std::clamp(done / total, 0.0, 1.0);
+  const double elapsed = std::chrono::duration<double>(now - start_).count();
+  const double rate = elapsed > 0.0 ? done / elapsed : 0.0;
+  const double eta = rate > 0.0 ? (total - done) / rate : 0.0;
+  constexpr int kWidth = 30;
+  const int filled = static_cast<int>(f * kWidth);
+  std::string bar(static_cast<std::size_t>(filled), '#');
+  bar.resize(kWidth, '.');
+  std::fprintf(stderr, "\r%s [%s] %5.1f%%  %.0fx real time  ETA %.0f s   ", label_.c_str(),
+               bar.c_str(), 100.0 * f, rate, eta);
+  std::fflush(stderr);
+}
+
+void ProgressBar::finish() {
+  if (enabled_ && drawn_) {
+    std::fprintf(stderr, "\r%*s\r", 90, "");
+    std::fflush(stderr);
+  }
+}
+
+}  // namespace flotilla::cli
