@@ -1,0 +1,166 @@
+// `flotilla run` end to end: the default scenario, outputs, errors with file:line:col, exit codes,
+// Ctrl-C keeping what was recorded, determinism from the command line.
+#include <fcntl.h>
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <random>
+#include <thread>
+
+#include "engine/core/file_io.h"
+#include "engine/sim/trace_reader.h"
+
+namespace flotilla {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+  int code = -1;
+  std::string out, err;
+};
+
+// Runs the flotilla binary with `args` (a shell-quoted string), capturing stdout and stderr.
+Result run_cli(const std::string& args, const fs::path& dir) {
+  const fs::path out = dir / "stdout.txt", err = dir / "stderr.txt";
+  const std::string cmd = std::string("'") + FLOTILLA_BINARY + "' " + args + " >'" + out.string() +
+                          "' 2>'" + err.string() + "' </dev/null";
+  const int status = std::system(cmd.c_str());
+  Result r;
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = read_file(out.string()).value_or("");
+  r.err = read_file(err.string()).value_or("");
+  return r;
+}
+
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("flotilla-cli-" + std::to_string(std::random_device{}()));
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string path(const std::string& name) const { return (dir_ / name).string(); }
+  void write(const std::string& name, const std::string& text) const {
+    std::ofstream(dir_ / name) << text;
+  }
+  fs::path dir_;
+};
+
+TEST_F(Cli, DefaultScenarioRunsAndWritesEveryOutput) {
+  const Result r = run_cli("run --duration 30 --trace '" + path("run.trace") + "' --csv '" +
+                               path("run.csv") + "' --summary '" + path("summary.json") + "'",
+                           dir_);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("scenario lake"), std::string::npos) << r.out;
+  const auto j = nlohmann::json::parse(read_file(path("summary.json")).value());
+  EXPECT_DOUBLE_EQ(j.at("sim_time_s").get<double>(), 30.0);
+  EXPECT_GT(j.at("real_time_factor").get<double>(), 0.0);
+  EXPECT_EQ(j.at("steps").get<int>(), 30 * 240);
+  ASSERT_EQ(j.at("boats").size(), 3u);
+  EXPECT_GT(j.at("boats").at(0).at("distance_m").get<double>(), 10.0);
+  const sim::Trace t = sim::read_trace(path("run.trace"));
+  EXPECT_EQ(t.samples.size(), 301u);
+  ASSERT_TRUE(t.end.has_value());
+  EXPECT_EQ(t.end->reason, "duration");
+  const std::string csv = read_file(path("run.csv")).value();
+  EXPECT_TRUE(csv.starts_with("time_s,boat,x_m,y_m,z_m,"));
+}
+
+TEST_F(Cli, MalformedScenarioIsAFileLineColumnError) {
+  write("bad.yaml",
+        "format: flotilla-scenario/1\n"
+        "name: bad\n"
+        "wrold: {}\n");
+  const Result r = run_cli("run '" + path("bad.yaml") + "'", dir_);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find(path("bad.yaml") + ":3:1: error: unknown key 'wrold'"), std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("flotilla: error: cannot load scenario"), std::string::npos) << r.err;
+  EXPECT_EQ(r.out, "");
+}
+
+TEST_F(Cli, MissingScenarioFile) {
+  const Result r = run_cli("run '" + path("nope.yaml") + "'", dir_);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find(path("nope.yaml") + ": error: cannot read scenario file"), std::string::npos)
+      << r.err;
+}
+
+TEST_F(Cli, BadOptionValues) {
+  EXPECT_NE(run_cli("run --fidelity medium", dir_).code, 0);
+  const Result r = run_cli("run --duration -5", dir_);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("--duration must be positive"), std::string::npos) << r.err;
+  const Result w = run_cli("run --duration 1 --trace /nonexistent-dir/x.trace", dir_);
+  EXPECT_EQ(w.code, 2);
+  EXPECT_NE(w.err.find("cannot write trace file '/nonexistent-dir/x.trace'"), std::string::npos)
+      << w.err;
+}
+
+TEST_F(Cli, SameSeedSameTraceBytesDifferentSeedDifferent) {
+  ASSERT_EQ(
+      run_cli("run -q --duration 20 --fidelity planar --seed 5 --trace '" + path("a.trace") + "'",
+              dir_)
+          .code,
+      0);
+  ASSERT_EQ(
+      run_cli("run -q --duration 20 --fidelity planar --seed 5 --trace '" + path("b.trace") + "'",
+              dir_)
+          .code,
+      0);
+  ASSERT_EQ(
+      run_cli("run -q --duration 20 --fidelity planar --seed 6 --trace '" + path("c.trace") + "'",
+              dir_)
+          .code,
+      0);
+  const std::string a = read_file(path("a.trace")).value();
+  EXPECT_EQ(a, read_file(path("b.trace")).value());
+  EXPECT_NE(a, read_file(path("c.trace")).value());
+}
+
+TEST_F(Cli, CtrlCKeepsTheTraceAndSummary) {
+  const std::string trace = path("long.trace"), summary = path("long.json");
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    const int null = ::open("/dev/null", O_WRONLY);
+    dup2(null, STDOUT_FILENO);
+    dup2(null, STDERR_FILENO);
+    execl(FLOTILLA_BINARY, FLOTILLA_BINARY, "run", "--duration", "100000", "--trace", trace.c_str(),
+          "--summary", summary.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  // Wait until the run has recorded a few samples, then interrupt it as Ctrl-C would.
+  for (int i = 0; i < 200 && read_file(trace).value_or("").size() < 20000; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(25));
+  }
+  kill(pid, SIGINT);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 130);
+  const sim::Trace t = sim::read_trace(trace);
+  ASSERT_TRUE(t.end.has_value());
+  EXPECT_EQ(t.end->reason, "interrupted");
+  EXPECT_GT(t.samples.size(), 2u);
+  const auto j = nlohmann::json::parse(read_file(summary).value());
+  EXPECT_EQ(j.at("end_reason").get<std::string>(), "interrupted");
+  EXPECT_NEAR(j.at("sim_time_s").get<double>(), t.end->time_s, 1e-9);
+}
+
+TEST_F(Cli, HelpListsTheCommands) {
+  const Result r = run_cli("--help", dir_);
+  EXPECT_EQ(r.code, 0);
+  for (const char* cmd : {"run", "plan"}) EXPECT_NE(r.out.find(cmd), std::string::npos) << cmd;
+  EXPECT_EQ(run_cli("run --help", dir_).code, 0);
+}
+
+}  // namespace
+}  // namespace flotilla
