@@ -23,8 +23,14 @@ struct BenchOptions {
   double seconds = 10.0;
   long max_boat_steps = 400000;
   int rounds = 3;
+  double full_hz = 1.0 / bench::kFullDt_s;
+  double planar_hz = 1.0 / bench::kPlanarDt_s;
+  bool no_shore = false;
   std::string csv;
   std::string model;
+  double dt_for(world::Fidelity f) const {
+    return 1.0 / (f == world::Fidelity::kFull ? full_hz : planar_hz);
+  }
 };
 
 struct Timing {
@@ -34,11 +40,13 @@ struct Timing {
 
 struct CaseResult {
   world::Fidelity fidelity = world::Fidelity::kFull;
+  double dt_s = 0.0;
   int boats = 0;
   long steps = 0;  // timed steps per round
   int rounds = 0;
   Timing full, bare;
-  double rtf(const Timing& t) const { return steps * bench::dt_for(fidelity) / t.wall_s; }
+  double full_speed_mps = 0.0;  // mean boat speed at the end (the full model's boats do move)
+  double rtf(const Timing& t) const { return steps * dt_s / t.wall_s; }
   double us_per_boat_step(const Timing& t) const { return t.wall_s * 1e6 / (steps * boats); }
   double ratio() const { return full.wall_s / bare.wall_s; }
 };
@@ -52,7 +60,7 @@ double median(std::vector<double> v) {
 // Steps per round: the requested simulated seconds, capped at max_boat_steps boat-steps in all
 // rounds together (so 1000 full-fidelity boats stay affordable), at least 10 per round.
 long steps_per_round(const BenchOptions& o, world::Fidelity f, int boats) {
-  const double dt = bench::dt_for(f);
+  const double dt = o.dt_for(f);
   long total = static_cast<long>(std::llround(o.seconds / dt));
   total = std::min(total, o.max_boat_steps / boats);
   return std::max(10L, total / o.rounds);
@@ -62,17 +70,17 @@ CaseResult run_case(const BenchOptions& o, const std::shared_ptr<const model::Bo
                     world::Fidelity f, int boats) {
   CaseResult r;
   r.fidelity = f;
+  r.dt_s = o.dt_for(f);
   r.boats = boats;
   r.rounds = o.rounds;
   r.steps = steps_per_round(o, f, boats);
   const long warm = std::max(1L, r.steps * o.rounds / 4);
-  const double dt = bench::dt_for(f);
   const double travel_m =
-      model->control.cruise_speed_mps * static_cast<double>(warm + r.steps * o.rounds) * dt;
-  const double path_m = 1.5 * travel_m + 50.0;
+      model->control.cruise_speed_mps * static_cast<double>(warm + r.steps * o.rounds) * r.dt_s;
+  const bench::CaseSpec spec{boats, f, r.dt_s, 1.5 * travel_m + 50.0, !o.no_shore};
 
-  auto full = bench::make_full(model, boats, f, path_m);
-  auto bare = bench::make_bare(model, boats, f, path_m);
+  auto full = bench::make_full(model, spec);
+  auto bare = bench::make_bare(model, spec);
   for (long i = 0; i < warm; ++i) full->step();
   for (long i = 0; i < warm; ++i) bare->step();
   // Rounds alternate full and bare so both see the same machine load; the best round counts.
@@ -85,22 +93,27 @@ CaseResult run_case(const BenchOptions& o, const std::shared_ptr<const model::Bo
   r.bare.wall_s = *std::min_element(wb.begin(), wb.end());
   r.full.median_wall_s = median(wf);
   r.bare.median_wall_s = median(wb);
+  r.full_speed_mps = bench::mean_speed_mps(*full);
   return r;
 }
 
 void print_header(const std::string& model_name, const BenchOptions& o) {
   std::printf("flotilla bench: model '%s', best of %d rounds per case (full and bare alternate)\n",
               model_name.c_str(), o.rounds);
-  std::printf("full = forces + controllers + batteries; bare = same Bullet bodies, no forces\n\n");
-  std::printf("%-7s %-6s %6s %7s | %10s %10s | %10s %10s | %9s\n", "fidelity", "dt", "boats",
-              "steps", "full RTF", "full us/bs", "bare RTF", "bare us/bs", "full/bare");
+  std::printf("full = forces + controllers + batteries; bare = same Bullet bodies, no forces%s\n",
+              o.no_shore ? "; no shore walls" : "");
+  std::printf("RTF = real-time factor; us/bs = microseconds per boat-step; steps = per round\n\n");
+  std::printf("%-8s %-7s %5s %6s | %10s %10s %5s | %10s %10s | %9s\n", "fidelity", "dt_s", "boats",
+              "steps", "full RTF", "full us/bs", "m/s", "bare RTF", "bare us/bs", "full/bare");
 }
 
 void print_row(const CaseResult& r) {
-  const char* dt = r.fidelity == world::Fidelity::kFull ? "1/240" : "1/40";
-  std::printf("%-8s %-6s %6d %7ld | %9.1fx %10.3f | %9.1fx %10.3f | %8.2fx\n",
+  char dt[32];
+  std::snprintf(dt, sizeof dt, "1/%.0f", 1.0 / r.dt_s);
+  std::printf("%-8s %-7s %5d %6ld | %9.1fx %10.3f %5.2f | %9.1fx %10.3f | %8.2fx\n",
               bench::fidelity_name(r.fidelity), dt, r.boats, r.steps, r.rtf(r.full),
-              r.us_per_boat_step(r.full), r.rtf(r.bare), r.us_per_boat_step(r.bare), r.ratio());
+              r.us_per_boat_step(r.full), r.full_speed_mps, r.rtf(r.bare),
+              r.us_per_boat_step(r.bare), r.ratio());
   std::fflush(stdout);
 }
 
@@ -115,13 +128,13 @@ void print_targets(const std::vector<CaseResult>& results) {
                 worst->ratio() <= 2.0 ? "met" : "MISSED");
   }
   for (const CaseResult& r : results) {
-    if (r.fidelity == world::Fidelity::kFull && r.boats == 10) {
+    if (r.fidelity == world::Fidelity::kFull && r.boats == 10 && r.dt_s == bench::kFullDt_s) {
       std::printf("  10 boats full fidelity >= 300x real time: %.1fx -> %s\n", r.rtf(r.full),
                   r.rtf(r.full) >= 300.0 ? "met" : "MISSED");
     }
     if (r.fidelity == world::Fidelity::kPlanar && r.boats == 1000) {
-      std::printf("  1000 boats planar >= 50x real time: %.1fx -> %s\n", r.rtf(r.full),
-                  r.rtf(r.full) >= 50.0 ? "met" : "MISSED");
+      std::printf("  1000 boats planar (dt 1/%.0f s) >= 50x real time: %.1fx -> %s\n", 1.0 / r.dt_s,
+                  r.rtf(r.full), r.rtf(r.full) >= 50.0 ? "met" : "MISSED");
     }
   }
 }
@@ -130,15 +143,15 @@ bool write_csv(const std::string& path, const std::vector<CaseResult>& results) 
   std::ofstream out(path);
   if (!out) return false;
   out << "fidelity,dt_s,boats,steps_per_round,rounds,full_wall_s,full_median_wall_s,full_rtf,"
-         "full_us_per_boat_step,bare_wall_s,bare_median_wall_s,bare_rtf,bare_us_per_boat_step,"
-         "full_over_bare\n";
+         "full_us_per_boat_step,full_mean_speed_mps,bare_wall_s,bare_median_wall_s,bare_rtf,"
+         "bare_us_per_boat_step,full_over_bare\n";
   out.precision(6);
   for (const CaseResult& r : results) {
-    out << bench::fidelity_name(r.fidelity) << ',' << bench::dt_for(r.fidelity) << ',' << r.boats
-        << ',' << r.steps << ',' << r.rounds << ',' << r.full.wall_s << ',' << r.full.median_wall_s
-        << ',' << r.rtf(r.full) << ',' << r.us_per_boat_step(r.full) << ',' << r.bare.wall_s << ','
-        << r.bare.median_wall_s << ',' << r.rtf(r.bare) << ',' << r.us_per_boat_step(r.bare) << ','
-        << r.ratio() << '\n';
+    out << bench::fidelity_name(r.fidelity) << ',' << r.dt_s << ',' << r.boats << ',' << r.steps
+        << ',' << r.rounds << ',' << r.full.wall_s << ',' << r.full.median_wall_s << ','
+        << r.rtf(r.full) << ',' << r.us_per_boat_step(r.full) << ',' << r.full_speed_mps << ','
+        << r.bare.wall_s << ',' << r.bare.median_wall_s << ',' << r.rtf(r.bare) << ','
+        << r.us_per_boat_step(r.bare) << ',' << r.ratio() << '\n';
   }
   return static_cast<bool>(out);
 }
@@ -206,6 +219,14 @@ CommandRegistration reg(90, [](CLI::App& app) {
   sub->add_option("--rounds", opts->rounds, "Timed rounds per case (full and bare alternate)")
       ->check(CLI::Range(1, 100))
       ->capture_default_str();
+  sub->add_option("--full-hz", opts->full_hz, "Physics rate of the full fidelity")
+      ->check(CLI::Range(1.0, 10000.0))
+      ->capture_default_str();
+  sub->add_option("--planar-hz", opts->planar_hz, "Physics rate of the planar fidelity")
+      ->check(CLI::Range(1.0, 10000.0))
+      ->capture_default_str();
+  sub->add_flag("--no-shore", opts->no_shore,
+                "Leave out the shore walls (to see what they cost; real scenarios have them)");
   sub->add_option("--csv", opts->csv, "Also write the results as CSV rows to FILE");
   sub->add_option("--model", opts->model, "Boat model URDF (default: the built-in default model)");
   sub->callback([opts] { run_bench(*opts); });
