@@ -110,8 +110,9 @@ struct ControlParams {
   double heading_kp = 2.0;            // vector angle (or differential) per rad of heading error
   double heading_kd = 0.8;            // per rad/s of yaw rate
   double speed_kp = 0.8;              // thrust fraction per m/s of speed error
-  double station_radius_m = 3.0;      // station keeping: motors on when drifted beyond this
-  double station_hysteresis_m = 1.5;  // ... and off again when back within radius - hysteresis
+  double station_radius_m = 3.0;      // station keeping: the radius to stay within (default)
+  double station_hysteresis_m = 1.5;  // motors on when drifted beyond radius - hysteresis; off
+                                      // again within 0.4 radius with the bow into the current
 };
 
 struct BoatModel {
