@@ -20,12 +20,14 @@ namespace {
 struct BenchOptions {
   std::vector<int> boats{1, 10, 100, 1000};
   std::string fidelity = "both";
-  double seconds = 10.0;
-  long max_boat_steps = 400000;
-  int rounds = 3;
+  double seconds = 60.0;
+  long min_boat_steps = 200000;
+  long max_boat_steps = 4000000;
+  int rounds = 5;
   double full_hz = 1.0 / bench::kFullDt_s;
   double planar_hz = 1.0 / bench::kPlanarDt_s;
   bool no_shore = false;
+  std::string clock = "wall";
   std::string csv;
   std::string model;
   double dt_for(world::Fidelity f) const {
@@ -34,8 +36,10 @@ struct BenchOptions {
 };
 
 struct Timing {
-  double wall_s = std::numeric_limits<double>::infinity();  // best round
+  double wall_s = 0.0;  // best round
   double median_wall_s = 0.0;
+  double cpu_s = 0.0;  // best round by CPU time
+  double median_cpu_s = 0.0;
 };
 
 struct CaseResult {
@@ -46,9 +50,12 @@ struct CaseResult {
   int rounds = 0;
   Timing full, bare;
   double full_speed_mps = 0.0;  // mean boat speed at the end (the full model's boats do move)
-  double rtf(const Timing& t) const { return steps * dt_s / t.wall_s; }
-  double us_per_boat_step(const Timing& t) const { return t.wall_s * 1e6 / (steps * boats); }
-  double ratio() const { return full.wall_s / bare.wall_s; }
+  bool cpu_clock = false;       // report CPU time instead of wall time
+  double secs(const Timing& t) const { return cpu_clock ? t.cpu_s : t.wall_s; }
+  double rtf(const Timing& t) const { return steps * dt_s / secs(t); }
+  double us_per_boat_step(const Timing& t) const { return secs(t) * 1e6 / (steps * boats); }
+  double ratio() const { return secs(full) / secs(bare); }
+  double cpu_share() const { return full.cpu_s / full.wall_s; }
 };
 
 double median(std::vector<double> v) {
@@ -57,11 +64,13 @@ double median(std::vector<double> v) {
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
-// Steps per round: the requested simulated seconds, capped at max_boat_steps boat-steps in all
-// rounds together (so 1000 full-fidelity boats stay affordable), at least 10 per round.
+// Steps per round: the requested simulated seconds (all rounds together), raised to at least
+// min_boat_steps boat-steps (few boats: enough work to time) and capped at max_boat_steps (1000
+// full-fidelity boats stay affordable); at least 10 steps per round.
 long steps_per_round(const BenchOptions& o, world::Fidelity f, int boats) {
   const double dt = o.dt_for(f);
   long total = static_cast<long>(std::llround(o.seconds / dt));
+  total = std::max(total, o.min_boat_steps / boats);
   total = std::min(total, o.max_boat_steps / boats);
   return std::max(10L, total / o.rounds);
 }
@@ -84,15 +93,20 @@ CaseResult run_case(const BenchOptions& o, const std::shared_ptr<const model::Bo
   for (long i = 0; i < warm; ++i) full->step();
   for (long i = 0; i < warm; ++i) bare->step();
   // Rounds alternate full and bare so both see the same machine load; the best round counts.
-  std::vector<double> wf, wb;
+  std::vector<double> wf, wb, cf, cb;
   for (int k = 0; k < o.rounds; ++k) {
-    wf.push_back(bench::time_steps(r.steps, [&] { full->step(); }));
-    wb.push_back(bench::time_steps(r.steps, [&] { bare->step(); }));
+    const bench::StepTiming f_t = bench::time_steps(r.steps, [&] { full->step(); });
+    const bench::StepTiming b_t = bench::time_steps(r.steps, [&] { bare->step(); });
+    wf.push_back(f_t.wall_s);
+    cf.push_back(f_t.cpu_s);
+    wb.push_back(b_t.wall_s);
+    cb.push_back(b_t.cpu_s);
   }
-  r.full.wall_s = *std::min_element(wf.begin(), wf.end());
-  r.bare.wall_s = *std::min_element(wb.begin(), wb.end());
-  r.full.median_wall_s = median(wf);
-  r.bare.median_wall_s = median(wb);
+  r.cpu_clock = o.clock == "cpu";
+  r.full = Timing{*std::min_element(wf.begin(), wf.end()), median(wf),
+                  *std::min_element(cf.begin(), cf.end()), median(cf)};
+  r.bare = Timing{*std::min_element(wb.begin(), wb.end()), median(wb),
+                  *std::min_element(cb.begin(), cb.end()), median(cb)};
   r.full_speed_mps = bench::mean_speed_mps(*full);
   return r;
 }
@@ -102,18 +116,21 @@ void print_header(const std::string& model_name, const BenchOptions& o) {
               model_name.c_str(), o.rounds);
   std::printf("full = forces + controllers + batteries; bare = same Bullet bodies, no forces%s\n",
               o.no_shore ? "; no shore walls" : "");
-  std::printf("RTF = real-time factor; us/bs = microseconds per boat-step; steps = per round\n\n");
-  std::printf("%-8s %-7s %5s %6s | %10s %10s %5s | %10s %10s | %9s\n", "fidelity", "dt_s", "boats",
-              "steps", "full RTF", "full us/bs", "m/s", "bare RTF", "bare us/bs", "full/bare");
+  std::printf("RTF = real-time factor; us/bs = microseconds per boat-step; steps = per round;\n");
+  std::printf("clock: %s time; cpu%% = CPU time / wall time of the best full-model round\n\n",
+              o.clock == "cpu" ? "process CPU" : "wall (steady_clock)");
+  std::printf("%-8s %-7s %5s %6s | %10s %10s %5s | %10s %10s | %9s %5s\n", "fidelity", "dt_s",
+              "boats", "steps", "full RTF", "full us/bs", "m/s", "bare RTF", "bare us/bs",
+              "full/bare", "cpu%");
 }
 
 void print_row(const CaseResult& r) {
   char dt[32];
   std::snprintf(dt, sizeof dt, "1/%.0f", 1.0 / r.dt_s);
-  std::printf("%-8s %-7s %5d %6ld | %9.1fx %10.3f %5.2f | %9.1fx %10.3f | %8.2fx\n",
+  std::printf("%-8s %-7s %5d %6ld | %9.1fx %10.3f %5.2f | %9.1fx %10.3f | %8.2fx %4.0f%%\n",
               bench::fidelity_name(r.fidelity), dt, r.boats, r.steps, r.rtf(r.full),
               r.us_per_boat_step(r.full), r.full_speed_mps, r.rtf(r.bare),
-              r.us_per_boat_step(r.bare), r.ratio());
+              r.us_per_boat_step(r.bare), r.ratio(), 100.0 * r.cpu_share());
   std::fflush(stdout);
 }
 
@@ -142,16 +159,20 @@ void print_targets(const std::vector<CaseResult>& results) {
 bool write_csv(const std::string& path, const std::vector<CaseResult>& results) {
   std::ofstream out(path);
   if (!out) return false;
-  out << "fidelity,dt_s,boats,steps_per_round,rounds,full_wall_s,full_median_wall_s,full_rtf,"
-         "full_us_per_boat_step,full_mean_speed_mps,bare_wall_s,bare_median_wall_s,bare_rtf,"
+  out << "fidelity,dt_s,boats,steps_per_round,rounds,clock,full_wall_s,full_median_wall_s,"
+         "full_cpu_s,full_median_cpu_s,full_rtf,full_us_per_boat_step,full_mean_speed_mps,"
+         "bare_wall_s,bare_median_wall_s,bare_cpu_s,bare_median_cpu_s,bare_rtf,"
          "bare_us_per_boat_step,full_over_bare\n";
   out.precision(6);
   for (const CaseResult& r : results) {
     out << bench::fidelity_name(r.fidelity) << ',' << r.dt_s << ',' << r.boats << ',' << r.steps
-        << ',' << r.rounds << ',' << r.full.wall_s << ',' << r.full.median_wall_s << ','
-        << r.rtf(r.full) << ',' << r.us_per_boat_step(r.full) << ',' << r.full_speed_mps << ','
-        << r.bare.wall_s << ',' << r.bare.median_wall_s << ',' << r.rtf(r.bare) << ','
-        << r.us_per_boat_step(r.bare) << ',' << r.ratio() << '\n';
+        << ',' << r.rounds << ',' << (r.cpu_clock ? "cpu" : "wall");
+    for (const Timing* t : {&r.full, &r.bare}) {
+      out << ',' << t->wall_s << ',' << t->median_wall_s << ',' << t->cpu_s << ','
+          << t->median_cpu_s << ',' << r.rtf(*t) << ',' << r.us_per_boat_step(*t);
+      if (t == &r.full) out << ',' << r.full_speed_mps;
+    }
+    out << ',' << r.ratio() << '\n';
   }
   return static_cast<bool>(out);
 }
@@ -161,10 +182,10 @@ void run_bench(const BenchOptions& o) {
   std::string model_name = "built-in default";
   try {
     if (o.model.empty()) {
-      model = std::make_shared<const model::BoatModel>(model::default_boat_model());
+      model = bench::bench_model(model::default_boat_model());
     } else {
       ensure_embedded_data();
-      model = std::make_shared<const model::BoatModel>(model::load_boat_model(o.model));
+      model = bench::bench_model(model::load_boat_model(o.model));
       model_name = o.model;
     }
   } catch (const LoadError& e) {
@@ -209,8 +230,12 @@ CommandRegistration reg(90, [](CLI::App& app) {
       ->check(CLI::IsMember({"full", "planar", "both"}))
       ->capture_default_str();
   sub->add_option("--seconds", opts->seconds,
-                  "Simulated seconds per case (all rounds), capped by --max-boat-steps")
+                  "Simulated seconds per case (all rounds), within --min/--max-boat-steps")
       ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  sub->add_option("--min-boat-steps", opts->min_boat_steps,
+                  "Fewest boats x steps per case (small cases run longer than --seconds)")
+      ->check(CLI::Range(1L, std::numeric_limits<long>::max()))
       ->capture_default_str();
   sub->add_option("--max-boat-steps", opts->max_boat_steps,
                   "Cap on boats x steps per case (keeps 1000 full-fidelity boats affordable)")
@@ -224,6 +249,10 @@ CommandRegistration reg(90, [](CLI::App& app) {
       ->capture_default_str();
   sub->add_option("--planar-hz", opts->planar_hz, "Physics rate of the planar fidelity")
       ->check(CLI::Range(1.0, 10000.0))
+      ->capture_default_str();
+  sub->add_option("--clock", opts->clock,
+                  "wall (steady_clock) or cpu (process CPU time, for a machine shared with others)")
+      ->check(CLI::IsMember({"wall", "cpu"}))
       ->capture_default_str();
   sub->add_flag("--no-shore", opts->no_shore,
                 "Leave out the shore walls (to see what they cost; real scenarios have them)");

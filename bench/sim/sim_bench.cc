@@ -20,8 +20,7 @@ Fidelity fidelity_arg(const benchmark::State& state) {
 }
 
 std::shared_ptr<const flotilla::model::BoatModel> bench_model() {
-  static const auto m =
-      std::make_shared<const flotilla::model::BoatModel>(flotilla::model::default_boat_model());
+  static const auto m = flotilla::bench::bench_model(flotilla::model::default_boat_model());
   return m;
 }
 

@@ -3,8 +3,10 @@
 // Bullet with no forces (baseline). Header-only so the CLI can use it without another library.
 #pragma once
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <memory>
 #include <string>
 #include <vector>
@@ -32,6 +34,14 @@ inline const char* fidelity_name(world::Fidelity f) {
 inline Vec2 grid_position(int i, int n) {
   const int cols = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(n))));
   return {kGridSpacing_m * (i / cols), kGridSpacing_m * (i % cols)};
+}
+
+// The model as benchmarked: unchanged except for a battery that cannot run flat during a
+// benchmark (an empty battery would cut the thrust and change the work per step). The battery
+// model itself still runs at every control tick.
+inline std::shared_ptr<const model::BoatModel> bench_model(model::BoatModel m) {
+  m.battery.capacity = std::max(m.battery.capacity, 1e12);
+  return std::make_shared<const model::BoatModel>(std::move(m));
 }
 
 // One benchmark case.
@@ -127,14 +137,22 @@ inline double mean_speed_mps(const sim::Simulation& sim) {
   return sim.boat_count() > 0 ? sum / sim.boat_count() : 0.0;
 }
 
-// Wall-clock seconds to call `step` `steps` times (steady_clock: the benchmark is not the
-// simulation, so reading the clock here is fine).
+struct StepTiming {
+  double wall_s = 0.0;  // steady_clock
+  double cpu_s = 0.0;   // process CPU time (std::clock): excludes time other processes took
+};
+
+// Wall-clock and CPU seconds to call `step` `steps` times (clocks are fine here: the benchmark is
+// not the simulation).
 template <typename Step>
-double time_steps(long steps, Step&& step) {
+StepTiming time_steps(long steps, Step&& step) {
+  const std::clock_t c0 = std::clock();
   const auto t0 = std::chrono::steady_clock::now();
   for (long i = 0; i < steps; ++i) step();
   const auto t1 = std::chrono::steady_clock::now();
-  return std::chrono::duration<double>(t1 - t0).count();
+  const std::clock_t c1 = std::clock();
+  return {std::chrono::duration<double>(t1 - t0).count(),
+          static_cast<double>(c1 - c0) / CLOCKS_PER_SEC};
 }
 
 }  // namespace flotilla::bench
