@@ -36,12 +36,18 @@ double fan_speed_for_thrust(const model::Fan& fan, double thrust_n) {
 void advance_actuators(const model::Actuators& a, const ActuatorCommand& cmd, bool powered,
                        double dt_s, ActuatorState& state) {
   const std::size_t nfans = std::min<std::size_t>(a.fans.size(), 2);
+  if (state.lag_dt_s != dt_s) {
+    state.lag_dt_s = dt_s;
+    for (std::size_t i = 0; i < nfans; ++i) {
+      const double tau = a.fans[i].motor_tau_s;
+      state.lag_alpha[i] = tau > 0.0 ? 1.0 - std::exp(-dt_s / tau) : 1.0;
+    }
+  }
   for (std::size_t i = 0; i < nfans; ++i) {
     const model::Fan& fan = a.fans[i];
     const double frac = powered ? std::clamp(cmd.fan_fraction[i], -1.0, 1.0) : 0.0;
     const double target = frac * fan.max_speed_rps;
-    const double alpha = fan.motor_tau_s > 0.0 ? 1.0 - std::exp(-dt_s / fan.motor_tau_s) : 1.0;
-    state.fan_speed_rps[i] += (target - state.fan_speed_rps[i]) * alpha;
+    state.fan_speed_rps[i] += (target - state.fan_speed_rps[i]) * state.lag_alpha[i];
   }
   if (a.layout == model::ActuatorLayout::kVectored) {
     const double target =

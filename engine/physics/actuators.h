@@ -22,6 +22,9 @@ struct ActuatorState {
   std::array<double, 2> thrust_n{0.0, 0.0};       // last computed thrust per fan
   double shaft_power_w = 0.0;                     // last total shaft power
   double electrical_power_w = 0.0;                // shaft power / efficiency, all fans
+  // Cache of the motor-lag factors 1 - exp(-dt/tau) for the last dt (dt is fixed in a run).
+  double lag_dt_s = -1.0;
+  std::array<double, 2> lag_alpha{1.0, 1.0};
 };
 
 // Fan thrust (N): C_T rho n|n| D^4 (1 - J/J0), J = u_air / (|n| D), the factor clamped to [0, 1].

@@ -19,11 +19,10 @@ std::unique_ptr<btRigidBody> make_static(btCollisionShape* shape) {
   return std::make_unique<btRigidBody>(info);
 }
 
-// Walls along every edge, on the side away from the water (the polygon's exterior).
-StaticBody shore_walls(const Polygon& water) {
-  StaticBody sb;
-  sb.name = "shore";
-  sb.shape = std::make_unique<btCompoundShape>();
+// Walls along every edge, on the side away from the water (the polygon's exterior). Each wall is
+// its own body: one compound around the whole lake would overlap every boat in the broadphase.
+std::vector<StaticBody> shore_walls(const Polygon& water) {
+  std::vector<StaticBody> walls;
   const double orient = signed_area(water) >= 0.0 ? 1.0 : -1.0;  // +1: counter-clockwise
   const auto& p = water.points;
   for (std::size_t i = 0, n = p.size(); i < n; ++i) {
@@ -34,25 +33,27 @@ StaticBody shore_walls(const Polygon& water) {
     // Exterior normal: to the right of the edge for a counter-clockwise polygon.
     const Vec2 out = orient * Vec2(e.y(), -e.x()) / len;
     const Vec2 c = 0.5 * (a + b) + out * (0.5 * kWallThickness_m);
-    auto box = std::make_unique<btBoxShape>(btVector3(0.5 * len + 0.5 * kWallThickness_m,
+    StaticBody sb;
+    sb.name = "shore";
+    sb.shape = std::make_unique<btBoxShape>(btVector3(0.5 * len + 0.5 * kWallThickness_m,
                                                       0.5 * kWallThickness_m,
                                                       0.5 * (kWallTop_m - kWallBottom_m)));
+    sb.body = make_static(sb.shape.get());
     btTransform t;
     t.setIdentity();
     t.setOrigin(btVector3(c.x(), c.y(), 0.5 * (kWallTop_m + kWallBottom_m)));
     t.setRotation(btQuaternion(btVector3(0, 0, 1), std::atan2(e.y(), e.x())));
-    sb.shape->addChildShape(t, box.get());
-    sb.children.push_back(std::move(box));
+    sb.body->setWorldTransform(t);
+    walls.push_back(std::move(sb));
   }
-  sb.body = make_static(sb.shape.get());
-  return sb;
+  return walls;
 }
 
 // Land polygon as triangle prisms (exact for concave shapes).
 StaticBody land(const std::string& name, const Polygon& poly) {
   StaticBody sb;
   sb.name = name;
-  sb.shape = std::make_unique<btCompoundShape>();
+  auto compound = std::make_unique<btCompoundShape>();
   btTransform identity;
   identity.setIdentity();
   for (const auto& tri : triangulate(poly)) {
@@ -63,9 +64,10 @@ StaticBody land(const std::string& name, const Polygon& poly) {
     }
     hull->recalcLocalAabb();
     hull->setMargin(0.01);
-    sb.shape->addChildShape(identity, hull.get());
+    compound->addChildShape(identity, hull.get());
     sb.children.push_back(std::move(hull));
   }
+  sb.shape = std::move(compound);
   sb.body = make_static(sb.shape.get());
   return sb;
 }
@@ -74,7 +76,9 @@ StaticBody land(const std::string& name, const Polygon& poly) {
 
 std::vector<StaticBody> build_static_bodies(const world::WorldSpec& spec) {
   std::vector<StaticBody> out;
-  if (spec.water.points.size() >= 3) out.push_back(shore_walls(spec.water));
+  if (spec.water.points.size() >= 3) {
+    for (StaticBody& wall : shore_walls(spec.water)) out.push_back(std::move(wall));
+  }
   for (const auto& island : spec.islands)
     out.push_back(land("island:" + island.name, island.polygon));
   for (const auto& ob : spec.obstacles) out.push_back(land("obstacle:" + ob.name, ob.polygon));

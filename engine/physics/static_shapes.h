@@ -13,8 +13,8 @@
 namespace flotilla::physics {
 
 struct StaticBody {
-  std::string name;  // "shore", "island:<name>", "obstacle:<name>"
-  std::unique_ptr<btCompoundShape> shape;
+  std::string name;                         // "shore", "island:<name>", "obstacle:<name>"
+  std::unique_ptr<btCollisionShape> shape;  // a box (shore wall) or a compound (land)
   std::vector<std::unique_ptr<btCollisionShape>> children;
   std::unique_ptr<btRigidBody> body;
 };

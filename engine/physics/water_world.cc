@@ -297,6 +297,8 @@ int WaterWorld::add_boat(std::shared_ptr<const model::BoatModel> model, const st
   if (!full) {
     b.body->setLinearFactor(btVector3(1, 1, 0));
     b.body->setAngularFactor(btVector3(0, 0, 1));
+    // Yaw-only motion has no gyroscopic term: skip Bullet's implicit solve for it.
+    b.body->setFlags(b.body->getFlags() & ~BT_ENABLE_GYROSCOPIC_FORCE_IMPLICIT_BODY);
   }
   const Eigen::Vector3d v_w = q * placement.velocity_body_mps;
   b.body->setLinearVelocity(to_bt(full ? v_w : Eigen::Vector3d(v_w.x(), v_w.y(), 0.0)));

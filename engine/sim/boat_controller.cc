@@ -74,7 +74,8 @@ const char* to_string(ControlEventKind k) {
   return "Control";
 }
 
-BoatController::BoatController(const model::BoatModel& model) : model_(model) {}
+BoatController::BoatController(const model::BoatModel& model)
+    : model_{model.control, model.actuators, model.hydro} {}
 
 void BoatController::begin(ControlMode m) {
   mode_ = m;

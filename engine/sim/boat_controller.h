@@ -71,7 +71,13 @@ class BoatController {
   bool bow_into_drift(const physics::BoatKinematics& k) const;
   void begin(ControlMode m);
 
-  model::BoatModel model_;
+  // What the laws need of the model (not the whole model: its meshes stay with the model).
+  struct Params {
+    model::ControlParams control;
+    model::Actuators actuators;
+    model::Hydrodynamics hydro;
+  };
+  Params model_;
   ControlMode mode_ = ControlMode::kIdle;
   std::vector<Vec2> path_;
   std::size_t next_ = 0;
