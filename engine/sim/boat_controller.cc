@@ -19,7 +19,6 @@ constexpr double kSpeedKi = 0.15;            // per (m/s s)
 constexpr double kTurnFanFraction = 0.6;     // fan fraction kept for turning on the spot
 constexpr double kTurnFullError_rad = 1.0;   // ... reached at this heading error
 constexpr double kMinTurnSpeedFactor = 0.15;
-constexpr double kMaxVector_rad = 10.0;  // servo command limit outside station holds (none)
 constexpr double kArriveGain_ps = 0.35;  // speed per m of distance when arriving at a point
 constexpr double kArriveMinSpeed_mps = 0.4;
 // Station keeping: engage at radius - hysteresis; release within kStationOffFraction of the
@@ -171,7 +170,8 @@ physics::ActuatorCommand BoatController::steer(const physics::BoatKinematics& k,
 }
 
 physics::ActuatorCommand BoatController::actuate(const physics::BoatKinematics& k, double heading_d,
-                                                 double speed_mps, double dt_s) {
+                                                 double speed_mps, double dt_s,
+                                                 double max_vector_rad) {
   const model::ControlParams& c = model_.control;
   const double err = wrap_angle(heading_d - k.yaw_rad);
   const double yaw_rate = k.angular_body_radps.z();
@@ -196,7 +196,7 @@ physics::ActuatorCommand BoatController::actuate(const physics::BoatKinematics& 
     // Yaw moment of a fan at x_f: x_f T sin(delta): the servo angle's sign follows the fan's side.
     cmd.fan_fraction[0] = frac;
     cmd.vector_angle_rad =
-        sgn(fan.position_m.x()) * std::clamp(turn, -max_vector_rad_, max_vector_rad_);
+        sgn(fan.position_m.x()) * std::clamp(turn, -max_vector_rad, max_vector_rad);
   } else {
     // Right fan (negative y) stronger turns left.
     const bool first_is_left = model_.actuators.fans[0].position_m.y() > 0.0;
@@ -275,11 +275,7 @@ physics::ActuatorCommand BoatController::update(const physics::BoatKinematics& k
         events.push_back({ControlEventKind::kStationReleased, 0});
       }
       if (!station_on_) return {};
-      // Gentle vectoring while holding: a hard-over fan pushes the hull sideways as it turns it.
-      max_vector_rad_ = kHoldMaxVector_rad;
-      const physics::ActuatorCommand cmd = hold(k, dt_s);
-      max_vector_rad_ = kMaxVector_rad;
-      return cmd;
+      return hold(k, dt_s);
     }
   }
   return {};
@@ -314,7 +310,8 @@ physics::ActuatorCommand BoatController::hold(const physics::BoatKinematics& k, 
   if (std::abs(off) > kHoldIdleAngle_rad) return {};  // the current brings it back: motors idle
   const double heading_d = up + std::clamp(off, -kHoldMaxOffset_rad, kHoldMaxOffset_rad);
   const double speed = std::min(v_water.norm(), std::min(1.0, speed_mps_));
-  return actuate(k, heading_d, speed, dt_s);
+  // Gentle vectoring while holding: a hard-over fan pushes the hull sideways as it turns it.
+  return actuate(k, heading_d, speed, dt_s, kHoldMaxVector_rad);
 }
 
 void BoatController::append_state(std::vector<double>& out) const {

@@ -4,6 +4,7 @@
 // and stop. Produces actuator commands for the vectored or the differential fan layout.
 #pragma once
 
+#include <limits>
 #include <optional>
 #include <vector>
 
@@ -65,8 +66,11 @@ class BoatController {
  private:
   physics::ActuatorCommand steer(const physics::BoatKinematics& k, const Vec2& from, const Vec2& to,
                                  double speed_mps, double dt_s);
+  // Heading PD and speed control for a wanted heading and surge speed; `max_vector_rad` limits the
+  // servo command below the actuator's own limit.
   physics::ActuatorCommand actuate(const physics::BoatKinematics& k, double heading_d,
-                                   double speed_mps, double dt_s);
+                                   double speed_mps, double dt_s,
+                                   double max_vector_rad = std::numeric_limits<double>::infinity());
   physics::ActuatorCommand hold(const physics::BoatKinematics& k, double dt_s);
   bool bow_into_drift(const physics::BoatKinematics& k) const;
   void begin(ControlMode m);
@@ -91,7 +95,6 @@ class BoatController {
   Vec2 velocity_integral_{0.0, 0.0};  // integral of the ground-velocity error (m/s)
   Vec2 drift_mps_{0.0, 0.0};          // station keeping: drift velocity seen with motors off
   double released_s_ = 0.0;           // station keeping: time since the motors stopped
-  double max_vector_rad_ = 10.0;      // servo command limit of the current mode
 };
 
 }  // namespace flotilla::sim
