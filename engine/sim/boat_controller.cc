@@ -309,7 +309,10 @@ physics::ActuatorCommand BoatController::hold(const physics::BoatKinematics& k, 
   const double off = wrap_angle(std::atan2(v_water.y(), v_water.x()) - up);
   if (std::abs(off) > kHoldIdleAngle_rad) return {};  // the current brings it back: motors idle
   const double heading_d = up + std::clamp(off, -kHoldMaxOffset_rad, kHoldMaxOffset_rad);
-  const double speed = std::min(v_water.norm(), std::min(1.0, speed_mps_));
+  // Only the part of the wanted water velocity along the bow: surging upstream when the point
+  // is abeam would just carry the boat past it.
+  const Vec2 bow(std::cos(heading_d), std::sin(heading_d));
+  const double speed = std::clamp(v_water.dot(bow), 0.0, std::min(1.0, speed_mps_));
   // Gentle vectoring while holding: a hard-over fan pushes the hull sideways as it turns it.
   return actuate(k, heading_d, speed, dt_s, kHoldMaxVector_rad);
 }

@@ -72,6 +72,22 @@ TEST(StationKeeping, StaysWithinRadiusForTenMinutesInCurrent) {
   EXPECT_GE(engaged, 3) << "the current should push it out repeatedly (motors off in between)";
 }
 
+TEST(StationKeeping, FullFidelityHoldsTooForTenMinutes) {
+  world::ScenarioSpec s = open_scenario(1, Fidelity::kFull);
+  s.world.current.field = world::UniformCurrent{{0.0, -0.3}};
+  s.boats[0].yaw_rad = M_PI / 2;  // into the current
+  Simulation sim(s, default_models(s));
+  const double radius = 3.0;
+  sim.station_keep(0, {0.0, 0.0}, radius);
+  double worst = 0.0;
+  const Tick ticks = static_cast<Tick>(600.0 / sim.dt_s());
+  for (Tick i = 0; i < ticks; ++i) {
+    sim.step();
+    worst = std::max(worst, sim.kinematics(0).position_m.head<2>().norm());
+  }
+  EXPECT_LE(worst, radius);
+}
+
 TEST(GoTo, ArrivesAndStops) {
   world::ScenarioSpec s = open_scenario(1, Fidelity::kPlanar);
   Simulation sim(s, default_models(s));
