@@ -534,6 +534,41 @@ class Loader {
     return {v};
   }
 
+  // The `from:` (incoming) or `to:` (outgoing) edges of a transition: place -> requirements.
+  // `parse` reads one requirement's text; `keep` says whether a parsed requirement is stored.
+  template <typename Edge, typename Parse, typename Keep>
+  void parse_edges(const YamlValue& node, const std::string& key_name, const PlanModel& plan,
+                   std::vector<Edge>& edges, Parse parse, Keep keep) {
+    if (!node.defined()) return;
+    for (auto& [key, value] : map_entries(node, sink_, key_name)) {
+      Edge e;
+      e.where = key.where();
+      e.place = resolve_place(plan, scalar_or_empty(key), key.where());
+      if (e.place < 0) continue;
+      if (std::any_of(edges.begin(), edges.end(),
+                      [&](const Edge& o) { return o.place == e.place; })) {
+        sink_.error(key.where(),
+                    "place '" + scalar_or_empty(key) + "' appears twice in " + key_name + ":");
+        continue;
+      }
+      for (const YamlValue& r : requirement_nodes(value)) {
+        auto text = r.as_string(sink_, "requirement");
+        if (!text) continue;
+        auto p = parse(*text);
+        if (!p.req) {
+          sink_.error(r.where(), p.error, p.hint);
+          continue;
+        }
+        if (p.req->criterion == Criterion::kSpecificTask) {
+          p.req->task_index = resolve_task(plan, p.req->task, r.where());
+          if (p.req->task_index < 0) continue;
+        }
+        if (keep(*p.req)) e.requirements.push_back(*p.req);
+      }
+      edges.push_back(std::move(e));
+    }
+  }
+
   void parse_transition(const YamlValue& v, PlanModel& plan) {
     MapReader m(v, sink_, "transition");
     if (!m.ok()) return;
@@ -550,64 +585,10 @@ class Loader {
     if (inputs.defined() && !inputs.is_null()) {
       for (const YamlValue& i : inputs.elements(sink_, "inputs")) parse_input(i, plan, t);
     }
-    YamlValue from = m.get("from");
-    if (from.defined()) {
-      for (auto& [key, value] : map_entries(from, sink_, "from")) {
-        InEdge e;
-        e.where = key.where();
-        e.place = resolve_place(plan, scalar_or_empty(key), key.where());
-        if (e.place < 0) continue;
-        if (std::any_of(t.in_edges.begin(), t.in_edges.end(),
-                        [&](const InEdge& o) { return o.place == e.place; })) {
-          sink_.error(key.where(), "place '" + scalar_or_empty(key) + "' appears twice in from:");
-          continue;
-        }
-        for (const YamlValue& r : requirement_nodes(value)) {
-          auto text = r.as_string(sink_, "requirement");
-          if (!text) continue;
-          InParse p = parse_in_requirement(*text);
-          if (!p.req) {
-            sink_.error(r.where(), p.error, p.hint);
-            continue;
-          }
-          if (p.req->criterion == Criterion::kSpecificTask) {
-            p.req->task_index = resolve_task(plan, p.req->task, r.where());
-            if (p.req->task_index < 0) continue;
-          }
-          if (p.req->op != InOp::kNone) e.requirements.push_back(*p.req);
-        }
-        t.in_edges.push_back(std::move(e));
-      }
-    }
-    YamlValue to = m.get("to");
-    if (to.defined()) {
-      for (auto& [key, value] : map_entries(to, sink_, "to")) {
-        OutEdge e;
-        e.where = key.where();
-        e.place = resolve_place(plan, scalar_or_empty(key), key.where());
-        if (e.place < 0) continue;
-        if (std::any_of(t.out_edges.begin(), t.out_edges.end(),
-                        [&](const OutEdge& o) { return o.place == e.place; })) {
-          sink_.error(key.where(), "place '" + scalar_or_empty(key) + "' appears twice in to:");
-          continue;
-        }
-        for (const YamlValue& r : requirement_nodes(value)) {
-          auto text = r.as_string(sink_, "requirement");
-          if (!text) continue;
-          OutParse p = parse_out_requirement(*text);
-          if (!p.req) {
-            sink_.error(r.where(), p.error, p.hint);
-            continue;
-          }
-          if (p.req->criterion == Criterion::kSpecificTask) {
-            p.req->task_index = resolve_task(plan, p.req->task, r.where());
-            if (p.req->task_index < 0) continue;
-          }
-          e.requirements.push_back(*p.req);
-        }
-        t.out_edges.push_back(std::move(e));
-      }
-    }
+    parse_edges(m.get("from"), "from", plan, t.in_edges, parse_in_requirement,
+                [](const InRequirement& r) { return r.op != InOp::kNone; });
+    parse_edges(m.get("to"), "to", plan, t.out_edges, parse_out_requirement,
+                [](const OutRequirement&) { return true; });
     m.finish();
     plan.transitions.push_back(std::move(t));
   }

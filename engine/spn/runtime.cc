@@ -247,56 +247,41 @@ const char* builtin_command(Builtin b) {
 }
 }  // namespace
 
-void Runtime::abort(InstanceId mission) {
-  require_idle("abort");
-  require_mission(mission, "abort");
+void Runtime::begin_command(InstanceId mission, const char* name) {
+  require_idle(name);
+  require_mission(mission, name);
   Record r;
   r.kind = RecordKind::kCommand;
   r.instance = mission;
-  r.text = "abort";
+  r.text = name;
   record(std::move(r));
+}
+
+void Runtime::restart(InstanceId mission, bool hard) {
+  begin_command(mission, hard ? "hard_restart" : "soft_restart");
+  busy_ = true;
+  reset_instance(mission, hard);
+  cascade();
+  busy_ = false;
+  run_commands();
+}
+
+void Runtime::abort(InstanceId mission) {
+  begin_command(mission, "abort");
   stop_instance(mission, InstanceStatus::kAborted);
 }
 
 void Runtime::complete(InstanceId mission) {
-  require_idle("complete");
-  require_mission(mission, "complete");
-  Record r;
-  r.kind = RecordKind::kCommand;
-  r.instance = mission;
-  r.text = "complete";
-  record(std::move(r));
+  begin_command(mission, "complete");
   stop_instance(mission, InstanceStatus::kCompleted);
 }
 
 void Runtime::soft_restart(InstanceId mission) {
-  require_idle("soft_restart");
-  require_mission(mission, "soft_restart");
-  Record r;
-  r.kind = RecordKind::kCommand;
-  r.instance = mission;
-  r.text = "soft_restart";
-  record(std::move(r));
-  busy_ = true;
-  reset_instance(mission, false);
-  cascade();
-  busy_ = false;
-  run_commands();
+  restart(mission, false);
 }
 
 void Runtime::hard_restart(InstanceId mission) {
-  require_idle("hard_restart");
-  require_mission(mission, "hard_restart");
-  Record r;
-  r.kind = RecordKind::kCommand;
-  r.instance = mission;
-  r.text = "hard_restart";
-  record(std::move(r));
-  busy_ = true;
-  reset_instance(mission, true);
-  cascade();
-  busy_ = false;
-  run_commands();
+  restart(mission, true);
 }
 
 void Runtime::run_commands() {

@@ -123,6 +123,9 @@ class Runtime {
   }
   void require_idle(const char* what) const;
   void require_mission(InstanceId id, const char* what) const;
+  // Checks and records a mission command (abort, complete, soft/hard restart) before it runs.
+  void begin_command(InstanceId mission, const char* name);
+  void restart(InstanceId mission, bool hard);
   InstanceId create_instance(int plan, InstanceId parent, int parent_place, int parent_submission,
                              SubMissionMode mode);
   void enter_initial_marking(InstanceId id);
