@@ -10,9 +10,7 @@ namespace flotilla::sim {
 CsvWriter::CsvWriter(const std::string& path, const Simulation& sim) : path_(path) {
   out_.open(path, std::ios::binary | std::ios::trunc);
   if (!out_) throw std::runtime_error("cannot write CSV file '" + path + "'");
-  const double rate = sim.scenario().sim.record_rate_hz;
-  record_divisor_ =
-      rate > 0.0 ? std::max(1, static_cast<int>(std::lround(1.0 / (rate * sim.dt_s())))) : 1;
+  record_divisor_ = sim.record_divisor();
   out_ << "time_s,boat,x_m,y_m,z_m,roll_rad,pitch_rad,yaw_rad,speed_mps,battery,thrust_n,mode\n";
   write_rows(sim);
 }

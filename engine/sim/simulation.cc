@@ -93,6 +93,7 @@ Simulation::Simulation(world::ScenarioSpec scenario,
     throw std::invalid_argument("one boat model per scenario boat is required");
   }
   control_divisor_ = divisor_for(scenario_.sim.control_rate_hz, dt_s_);
+  record_divisor_ = divisor_for(scenario_.sim.record_rate_hz, dt_s_);
   duration_ticks_ = static_cast<Tick>(std::llround(scenario_.sim.duration_s / dt_s_));
   const std::uint64_t seed = scenario_.sim.seed;
   current_ = fields::CurrentField(scenario_.world.current);

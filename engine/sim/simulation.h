@@ -79,6 +79,8 @@ class Simulation {
   double time_s() const { return static_cast<double>(tick_) * dt_s_; }
   double dt_s() const { return dt_s_; }
   int control_divisor() const { return control_divisor_; }
+  // Recorders sample boat states every record_divisor() ticks (the scenario's record rate).
+  int record_divisor() const { return record_divisor_; }
   Tick duration_ticks() const { return duration_ticks_; }
   bool finished() const;  // duration reached, or idle when the scenario asks to stop when idle
   bool all_idle() const;  // every boat idle and no scripted command pending
@@ -112,6 +114,7 @@ class Simulation {
   SimulationOptions options_;
   double dt_s_;
   int control_divisor_;
+  int record_divisor_;
   Tick duration_ticks_;
   Tick tick_ = 0;
   fields::CurrentField current_;

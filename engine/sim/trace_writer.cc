@@ -67,9 +67,7 @@ TraceSample make_trace_sample(const Simulation& sim) {
 TraceWriter::TraceWriter(const std::string& path, const Simulation& sim) : path_(path) {
   out_.open(path, std::ios::binary | std::ios::trunc);
   if (!out_) throw std::runtime_error("cannot write trace file '" + path + "'");
-  const double rate = sim.scenario().sim.record_rate_hz;
-  record_divisor_ =
-      rate > 0.0 ? std::max(1, static_cast<int>(std::lround(1.0 / (rate * sim.dt_s())))) : 1;
+  record_divisor_ = sim.record_divisor();
   write_line(header_to_json(make_trace_header(sim)).dump());
   write_sample(sim);
 }
