@@ -24,6 +24,9 @@ if(FLOTILLA_SANITIZE)
 endif()
 
 add_subdirectory(engine)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/render/CMakeLists.txt)
+  add_subdirectory(render)
+endif()
 add_subdirectory(apps)
 
 if(FLOTILLA_BUILD_TESTS)
