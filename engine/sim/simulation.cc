@@ -217,8 +217,15 @@ void Simulation::control_step() {
   }
 }
 
+void Simulation::record_mission_event(TraceMissionEvent event) {
+  event.tick = tick_;
+  event.time_s = time_s();
+  mission_events_.push_back(std::move(event));
+}
+
 void Simulation::step() {
   events_.clear();
+  mission_events_.clear();
   // 1. Scripted commands due at this tick.
   apply_due_commands();
   // 2. Plan hook, batteries and controllers at the control rate.

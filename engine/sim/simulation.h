@@ -20,6 +20,7 @@
 #include "engine/sim/battery.h"
 #include "engine/sim/boat_controller.h"
 #include "engine/sim/sim_event.h"
+#include "engine/sim/trace_format.h"
 #include "engine/world/world_spec.h"
 
 namespace flotilla::sim {
@@ -100,6 +101,11 @@ class Simulation {
   const fields::WindField& wind() const { return wind_; }
   const std::vector<SimEvent>& last_events() const { return events_; }
 
+  // Records of the mission layer for this tick (stamped with the current tick and time); observers
+  // read them after the tick with last_mission_events(), like last_events().
+  void record_mission_event(TraceMissionEvent event);
+  const std::vector<TraceMissionEvent>& last_mission_events() const { return mission_events_; }
+
   // Every number of the dynamic state, and its FNV-1a hash (determinism checks).
   void append_state(std::vector<double>& out) const;
   std::uint64_t state_hash() const;
@@ -123,6 +129,7 @@ class Simulation {
   std::vector<BoatRuntime> boats_;
   std::size_t next_command_ = 0;
   std::vector<SimEvent> events_;
+  std::vector<TraceMissionEvent> mission_events_;
   ControlHook* hook_ = nullptr;
   std::vector<StepObserver*> observers_;
 };

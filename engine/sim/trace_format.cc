@@ -309,4 +309,33 @@ TraceSample sample_at(const Trace& trace, double time_s) {
   return out;
 }
 
+json mission_event_to_json(const TraceMissionEvent& e) {
+  json j = {{"type", "mission"}, {"tick", e.tick}, {"t", e.time_s}, {"kind", e.kind}};
+  if (!e.boat.empty()) j["boat"] = e.boat;
+  if (!e.detail.empty()) j["detail"] = e.detail;
+  if (e.value != 0.0) j["value"] = e.value;
+  if (!e.places.empty()) {
+    json places = json::array();
+    for (const auto& [place, tokens] : e.places) places.push_back(json::array({place, tokens}));
+    j["places"] = std::move(places);
+  }
+  return j;
+}
+
+TraceMissionEvent mission_event_from_json(const json& j) {
+  TraceMissionEvent e;
+  e.tick = j.at("tick").get<std::int64_t>();
+  e.time_s = j.at("t").get<double>();
+  e.kind = j.at("kind").get<std::string>();
+  e.boat = j.value("boat", std::string());
+  e.detail = j.value("detail", std::string());
+  e.value = j.value("value", 0.0);
+  if (j.contains("places")) {
+    for (const auto& p : j.at("places")) {
+      e.places.emplace_back(p.at(0).get<std::string>(), p.at(1).get<int>());
+    }
+  }
+  return e;
+}
+
 }  // namespace flotilla::sim

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "engine/world/world_spec.h"
@@ -67,6 +68,20 @@ struct TraceEvent {
   double value = 0.0;
 };
 
+// A record of the mission layer (engine/mission): locations visited, operator actions, incidents,
+// boats' mission states, plan markings and plan records. Kinds and fields: docs/trace-format.md.
+struct TraceMissionEvent {
+  std::int64_t tick = 0;
+  double time_s = 0.0;
+  std::string kind;    // location_visited, operator_action, incident_begin, ... (see the doc)
+  std::string boat;    // "" when the record is about no single boat
+  std::string detail;  // text, meaning by kind
+  double value = 0.0;  // number, meaning by kind
+  std::vector<std::pair<std::string, int>> places;  // plan_marking: "plan/place" -> tokens
+
+  friend bool operator==(const TraceMissionEvent&, const TraceMissionEvent&) = default;
+};
+
 struct TraceEnd {
   std::int64_t tick = 0;
   double time_s = 0.0;
@@ -77,6 +92,7 @@ struct Trace {
   TraceHeader header;
   std::vector<TraceSample> samples;
   std::vector<TraceEvent> events;
+  std::vector<TraceMissionEvent> mission;  // in file order
   std::optional<TraceEnd> end;  // absent when the run was killed before it could finish
   bool truncated = false;       // the last line was incomplete and was ignored
 };

@@ -13,5 +13,7 @@ nlohmann::json header_to_json(const TraceHeader& h);
 TraceHeader header_from_json(const nlohmann::json& j);
 nlohmann::json boat_state_to_json(const TraceBoatState& s);
 TraceBoatState boat_state_from_json(const nlohmann::json& j);
+nlohmann::json mission_event_to_json(const TraceMissionEvent& e);
+TraceMissionEvent mission_event_from_json(const nlohmann::json& j);
 
 }  // namespace flotilla::sim

@@ -67,6 +67,8 @@ Trace parse_trace(const std::string& text, const std::string& path) {
         e.detail = j.value("detail", std::string());
         e.value = j.value("value", 0.0);
         trace.events.push_back(std::move(e));
+      } else if (type == "mission") {
+        trace.mission.push_back(mission_event_from_json(j));
       } else if (type == "end") {
         trace.end = TraceEnd{j.at("tick").get<std::int64_t>(), j.at("t").get<double>(),
                              j.at("reason").get<std::string>()};

@@ -99,6 +99,9 @@ void TraceWriter::on_step(const Simulation& sim, const std::vector<SimEvent>& ev
     if (e.value != 0.0) j["value"] = e.value;
     write_line(j.dump());
   }
+  for (const TraceMissionEvent& e : sim.last_mission_events()) {
+    write_line(mission_event_to_json(e).dump());
+  }
   if (sim.tick() % record_divisor_ == 0) write_sample(sim);
 }
 
