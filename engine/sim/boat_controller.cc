@@ -21,6 +21,7 @@ constexpr double kTurnFullError_rad = 1.0;   // ... reached at this heading erro
 constexpr double kMinTurnSpeedFactor = 0.15;
 constexpr double kArriveGain_ps = 0.35;  // speed per m of distance when arriving at a point
 constexpr double kArriveMinSpeed_mps = 0.4;
+constexpr double kArriveTurn_rad = 1.0;  // a last point this far off the course: turn slowly
 // Station keeping: engage at radius - hysteresis; release within kStationOffFraction of the
 // radius with the bow into the current; hold with the bow into the drift.
 constexpr double kStationOffFraction = 0.4;
@@ -36,9 +37,23 @@ constexpr double kHoldMaxVector_rad =
     0.15;                                   // servo limit: a hard-over fan shoves the hull sideways
 constexpr double kHoldIdleAngle_rad = 1.9;  // wanted motion this far off upstream: let it drift
 constexpr double kReleaseHeading_rad = 0.15;  // release only with the bow this close to upstream
+constexpr double kHoldTurnFirst_rad = 0.5;    // bow this far off: turn with the full servo range
 
 double sgn(double v) {
   return v < 0.0 ? -1.0 : 1.0;
+}
+
+// Speed for coming to a point: eased in with the distance so it is not overshot, and low while the
+// point is well off the course, so a point inside the turning circle is turned towards instead of
+// orbited. (An air-boat skids: what counts is the direction it moves in over the ground.)
+double arrival_speed(const physics::BoatKinematics& k, const Vec2& point, double speed_mps) {
+  const Vec2 to_point = point - k.position_m.head<2>();
+  double cap = std::max(kArriveMinSpeed_mps, kArriveGain_ps * to_point.norm());
+  const Vec2 v = k.velocity_world_mps.head<2>();
+  const double course = v.norm() > kArriveMinSpeed_mps ? std::atan2(v.y(), v.x()) : k.yaw_rad;
+  const double off_course = wrap_angle(std::atan2(to_point.y(), to_point.x()) - course);
+  if (std::abs(off_course) > kArriveTurn_rad) cap = kArriveMinSpeed_mps;
+  return std::min(speed_mps, cap);
 }
 
 }  // namespace
@@ -239,15 +254,16 @@ physics::ActuatorCommand BoatController::update(const physics::BoatKinematics& k
       }
       double speed = speed_mps_;
       if (mode_ == ControlMode::kGoto || next_ + 1 == path_.size()) {
-        // Ease in to the last point so it is not overshot.
-        speed = std::min(
-            speed, std::max(kArriveMinSpeed_mps, kArriveGain_ps * (path_[next_] - pos).norm()));
+        speed = arrival_speed(k, path_[next_], speed);
       }
       return steer(k, segment_start_, path_[next_], speed, dt_s);
     }
     case ControlMode::kStationKeep: {
       const double d = (target_ - pos).norm();
-      const double on_at = std::max(0.0, radius_m_ - model_.control.station_hysteresis_m);
+      // Motors on at radius - hysteresis, and at most half-way out: the correction's first turn
+      // carries the hull a few metres further, which a wide radius must still hold.
+      const double on_at =
+          std::max(0.0, std::min(radius_m_ - model_.control.station_hysteresis_m, 0.5 * radius_m_));
       if (!station_on_) {
         // Once the boat's own way has died down, its ground velocity is the current: remember it.
         released_s_ += dt_s;
@@ -296,8 +312,7 @@ physics::ActuatorCommand BoatController::hold(const physics::BoatKinematics& k, 
   const Vec2 to_target = target_ - pos;
   const double d = to_target.norm();
   if (drift_mps_.norm() <= kMinDrift_mps || d > radius_m_) {
-    const double speed = std::min(
-        {speed_mps_, kHoldReturnSpeed_mps, std::max(kArriveMinSpeed_mps, kArriveGain_ps * d)});
+    const double speed = arrival_speed(k, target_, std::min(speed_mps_, kHoldReturnSpeed_mps));
     return steer(k, segment_start_, target_, speed, dt_s);
   }
   // Wanted ground velocity towards the point; through the water that is v_des - current.
@@ -313,8 +328,12 @@ physics::ActuatorCommand BoatController::hold(const physics::BoatKinematics& k, 
   // is abeam would just carry the boat past it.
   const Vec2 bow(std::cos(heading_d), std::sin(heading_d));
   const double speed = std::clamp(v_water.dot(bow), 0.0, std::min(1.0, speed_mps_));
-  // Gentle vectoring while holding: a hard-over fan pushes the hull sideways as it turns it.
-  return actuate(k, heading_d, speed, dt_s, kHoldMaxVector_rad);
+  // Gentle vectoring while holding: a hard-over fan pushes the hull sideways as it turns it. With
+  // the bow far from upstream (engaged while pointing downstream) the gentle servo would only
+  // drive the boat round a wide loop: turn with the full servo range first.
+  const bool turning = std::abs(wrap_angle(heading_d - k.yaw_rad)) > kHoldTurnFirst_rad;
+  return actuate(k, heading_d, speed, dt_s,
+                 turning ? std::numeric_limits<double>::infinity() : kHoldMaxVector_rad);
 }
 
 void BoatController::append_state(std::vector<double>& out) const {
