@@ -51,6 +51,8 @@ EventCatalogue EventCatalogue::standard() {
   out("ProxyExecutePath", {{"paths", T::kProxyPaths}}, {"ProxyPathCompleted", "ProxyPathFailed"},
       true);
   out("ProxyGotoPoint", {{"point", T::kPoint}}, {"ProxyPathCompleted", "ProxyPathFailed"}, true);
+  // Continue the path the boat was following when it was stopped (its remaining waypoints).
+  out("ProxyResumePath", {}, {"ProxyPathCompleted", "ProxyPathFailed"}, true);
   out("ProxyStationKeep", {{"point", T::kPoint}, {"radius_m", T::kDouble}}, {}, true);
   out("ProxyEmergencyAbort", {}, {});
   out("AllocationRequest", {{"locations", T::kPoints}}, {"AllocationResponse"});
