@@ -6,6 +6,17 @@ set(FLOTILLA_EMBEDDED_FILES
   worlds/bay.yaml
   worlds/bay_current.csv
   worlds/lake_windy.yaml
+  worlds/clv_lake.yaml
+  plans/clv_standard.yaml
+  plans/clv_interrupts.yaml
+  plans/clv_interrupts_reassign.yaml
+  plans/clv_dangerous_area.yaml
+  plans/connect_station_keep.yaml
+  plans/assemble.yaml
+  plans/recharge.yaml
+  plans/traverse_dangerous_area.yaml
+  plans/traverse_area_standalone.yaml
+  plans/station_relocate.yaml
   models/airboat/airboat.urdf
   models/airboat/airboat.yaml
   models/airboat/meshes/hull.obj

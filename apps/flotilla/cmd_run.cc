@@ -1,6 +1,7 @@
-// `flotilla run [SCENARIO]`: simulate a scenario headless, record it, print and export a summary.
-// No argument runs the built-in default scenario (worlds/lake.yaml). Ctrl-C stops the run cleanly:
-// the trace, CSV and summary keep everything recorded so far.
+// `flotilla run [SCENARIO]`: simulate a scenario headless (with its mission, if it has one),
+// record it, print and export a summary. No argument runs the built-in default scenario
+// (worlds/clv_lake.yaml, a CLV mission with interrupts). Ctrl-C stops the run cleanly: the trace,
+// CSV and summary keep everything recorded so far.
 #include <unistd.h>
 
 #include <atomic>
@@ -14,18 +15,18 @@
 #include "apps/flotilla/command_registry.h"
 #include "apps/flotilla/progress_bar.h"
 #include "engine/core/diagnostics.h"
+#include "engine/mission/mission_summary.h"
+#include "engine/mission/scenario_run.h"
 #include "engine/physics/water_world.h"
 #include "engine/sim/csv_writer.h"
 #include "engine/sim/run_summary.h"
-#include "engine/sim/scenario_setup.h"
 #include "engine/sim/simulation.h"
 #include "engine/sim/trace_writer.h"
-#include "engine/world/scenario_loader.h"
 
 namespace flotilla::cli {
 namespace {
 
-constexpr const char* kDefaultScenario = "builtin:worlds/lake.yaml";
+constexpr const char* kDefaultScenario = "builtin:worlds/clv_lake.yaml";
 
 std::atomic<bool> g_interrupted{false};
 extern "C" void on_sigint(int /*signal*/) {
@@ -42,42 +43,31 @@ struct RunOptions {
 };
 
 int run(const RunOptions& o) {
-  world::ScenarioSpec scenario;
-  try {
-    scenario = world::load_scenario(o.scenario);
-  } catch (const LoadError& e) {
-    std::cerr << e.what() << "\n";
-    report_error("cannot load scenario '" + o.scenario + "'");
-    return 2;
-  }
-  for (const Diagnostic& w : scenario.warnings) std::cerr << w.format() << "\n";
-  if (o.seed) scenario.sim.seed = *o.seed;
+  mission::RunOverrides overrides;
+  overrides.seed = o.seed;
   if (o.duration_s) {
     if (!(*o.duration_s > 0.0)) {
       report_error("--duration must be positive");
       return 2;
     }
-    scenario.sim.duration_s = *o.duration_s;
+    overrides.duration_s = o.duration_s;
   }
   if (!o.fidelity.empty()) {
-    const world::Fidelity f =
-        o.fidelity == "full" ? world::Fidelity::kFull : world::Fidelity::kPlanar;
-    if (f != scenario.sim.fidelity) {
-      scenario.sim.fidelity = f;
-      scenario.sim.dt_s = sim::default_dt_s(f);
-    }
+    overrides.fidelity = o.fidelity == "full" ? world::Fidelity::kFull : world::Fidelity::kPlanar;
   }
-
-  std::vector<std::shared_ptr<const model::BoatModel>> models;
+  std::unique_ptr<mission::ScenarioRun> scenario_run;
   try {
-    models = sim::load_boat_models(scenario);
+    scenario_run = std::make_unique<mission::ScenarioRun>(o.scenario, overrides);
   } catch (const LoadError& e) {
     std::cerr << e.what() << "\n";
-    report_error("cannot load the boat models of '" + o.scenario + "'");
+    report_error("cannot load scenario '" + o.scenario + "'");
     return 2;
   }
-
-  sim::Simulation simulation(scenario, models);
+  for (const Diagnostic& w : scenario_run->scenario().scenario.warnings) {
+    std::cerr << w.format() << "\n";
+  }
+  sim::Simulation& simulation = scenario_run->simulation();
+  const world::ScenarioSpec& scenario = simulation.scenario();
   std::unique_ptr<sim::TraceWriter> trace;
   std::unique_ptr<sim::CsvWriter> csv;
   try {
@@ -107,7 +97,7 @@ int run(const RunOptions& o) {
   std::string reason = "duration";
   int code = 0;
   try {
-    while (!simulation.finished()) {
+    while (!scenario_run->finished()) {
       if (g_interrupted.load()) {
         reason = "interrupted";
         code = 130;
@@ -118,7 +108,7 @@ int run(const RunOptions& o) {
         bar.update(simulation.time_s(), scenario.sim.duration_s);
       }
     }
-    if (code == 0 && simulation.tick() < simulation.duration_ticks()) reason = "idle";
+    if (code == 0) reason = scenario_run->end_reason();
   } catch (const physics::PhysicsError& e) {
     reason = std::string("error: ") + e.what();
     report_error(e.what());
@@ -137,15 +127,22 @@ int run(const RunOptions& o) {
     if (code == 0) code = 2;
   }
   const sim::RunSummary summary = sim::summarize(simulation, wall_s, reason, counter.counts());
+  std::optional<mission::MissionStats> mission_stats;
+  if (const mission::MissionRun* m = scenario_run->mission()) mission_stats = m->stats();
   if (!o.summary_path.empty()) {
     std::ofstream out(o.summary_path, std::ios::trunc);
-    out << sim::summary_json(summary);
+    const std::string json = sim::summary_json(summary);
+    out << (mission_stats ? mission::add_mission_summary(json, *mission_stats) : json);
     if (!out) {
       report_error("writing summary file '" + o.summary_path + "' failed");
       if (code == 0) code = 2;
     }
   }
-  if (!o.quiet) std::cout << sim::summary_text(summary) << std::flush;
+  if (!o.quiet) {
+    std::cout << sim::summary_text(summary);
+    if (mission_stats) std::cout << mission::mission_summary_text(*mission_stats);
+    std::cout << std::flush;
+  }
   if (code == 130)
     report_error("interrupted at t=" + std::to_string(simulation.time_s()) + " s; outputs kept");
   return code;
@@ -154,9 +151,10 @@ int run(const RunOptions& o) {
 const CommandRegistration kRegistration(10, [](CLI::App& app) {
   auto opts = std::make_shared<RunOptions>();
   CLI::App* sub = app.add_subcommand(
-      "run", "Simulate a scenario headless (no SCENARIO: the built-in lake survey)");
+      "run", "Simulate a scenario headless (no SCENARIO: the built-in CLV mission on the lake)");
   sub->add_option("scenario", opts->scenario,
-                  "Scenario file (YAML, docs/world-format.md); default: the built-in lake");
+                  "Scenario file (YAML, docs/world-format.md, docs/mission-format.md); default: "
+                  "builtin:worlds/clv_lake.yaml");
   sub->add_option("--seed", opts->seed, "Master seed (overrides the scenario's)");
   sub->add_option("--duration", opts->duration_s, "Simulated seconds (overrides the scenario's)");
   sub->add_option("--fidelity", opts->fidelity, "full (6-DOF, 240 Hz) or planar (x, y, yaw, 40 Hz)")

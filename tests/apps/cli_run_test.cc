@@ -58,7 +58,9 @@ TEST_F(Cli, DefaultScenarioRunsAndWritesEveryOutput) {
                                path("run.csv") + "' --summary '" + path("summary.json") + "'",
                            dir_);
   ASSERT_EQ(r.code, 0) << r.err;
-  EXPECT_NE(r.out.find("scenario lake"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("scenario clv_lake"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("mission clv_interrupts (interrupt): not completed"), std::string::npos)
+      << r.out;
   const auto j = nlohmann::json::parse(read_file(path("summary.json")).value());
   EXPECT_DOUBLE_EQ(j.at("sim_time_s").get<double>(), 30.0);
   EXPECT_GT(j.at("real_time_factor").get<double>(), 0.0);
@@ -71,6 +73,37 @@ TEST_F(Cli, DefaultScenarioRunsAndWritesEveryOutput) {
   EXPECT_EQ(t.end->reason, "duration");
   const std::string csv = read_file(path("run.csv")).value();
   EXPECT_TRUE(csv.starts_with("time_s,boat,x_m,y_m,z_m,"));
+}
+
+// The default scenario is the thesis' CLV mission with interrupts: run to its end, its summary
+// holds the mission's figures (issue 4).
+TEST_F(Cli, DefaultMissionCompletesWithItsFigures) {
+  const Result r = run_cli("run -q --summary '" + path("summary.json") + "'", dir_);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(read_file(path("summary.json")).value());
+  EXPECT_EQ(j.at("end_reason"), "plan_completed");
+  const auto& m = j.at("mission");
+  EXPECT_EQ(m.at("plan"), "clv_interrupts");
+  EXPECT_EQ(m.at("execution"), "interrupt");
+  EXPECT_TRUE(m.at("plan_completed").get<bool>());
+  // The run stops at the end of the tick in which the plan completed.
+  EXPECT_NEAR(m.at("completion_time_s").get<double>(), j.at("sim_time_s").get<double>(), 0.01);
+  EXPECT_EQ(m.at("locations").get<int>(), 20);
+  EXPECT_EQ(m.at("locations_visited").get<int>(), 20);
+  EXPECT_EQ(m.at("alarms").get<int>(), 1);
+  EXPECT_GE(m.at("recharges").get<int>(), 1);
+  int clicks = 0;
+  for (const auto& [action, n] : m.at("clicks_by_action").items()) clicks += n.get<int>();
+  EXPECT_EQ(clicks, m.at("operator_clicks").get<int>());
+  EXPECT_EQ(m.at("clicks_by_action").at("create_locations").get<int>(), 21);  // 20 points + OK
+  int visited = 0;
+  ASSERT_EQ(m.at("boats").size(), 3u);
+  for (const auto& b : m.at("boats")) {
+    visited += b.at("locations_visited").get<int>();
+    EXPECT_GE(b.at("idle_s").get<double>(), 0.0);
+  }
+  EXPECT_EQ(visited, 20);
+  EXPECT_EQ(m.at("final_marking").at("end"), "P:alpha P:bravo P:charlie");
 }
 
 TEST_F(Cli, MalformedScenarioIsAFileLineColumnError) {

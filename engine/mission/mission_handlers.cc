@@ -1,0 +1,169 @@
+// MissionRun: what a plan run's output events do. Proxy orders go to the boats' proxies, requests
+// to the agent services, operator dialogs and interrupt offers to the simulated operator, battery
+// swap timers to the recharge station.
+#include <algorithm>
+
+#include "engine/mission/mission_run.h"
+
+namespace flotilla::mission {
+namespace {
+
+const spn::Value* field_value(const spn::OutputEvent& ev, const std::string& name) {
+  const spn::OutputField* f = ev.field(name);
+  return f && f->value ? &*f->value : nullptr;
+}
+
+std::vector<Vec2> to_path(const std::vector<spn::Point>& points) {
+  std::vector<Vec2> out;
+  out.reserve(points.size());
+  for (const spn::Point& p : points) out.push_back(to_vec2(p));
+  return out;
+}
+
+}  // namespace
+
+std::vector<std::pair<spn::ProxyId, Vec2>> MissionRun::token_positions(
+    int run, const spn::OutputEvent& ev) const {
+  std::vector<std::pair<spn::ProxyId, Vec2>> out;
+  for (const spn::Token& t : ev.tokens) {
+    if (t.kind != spn::TokenKind::kProxy) continue;
+    const int boat = boat_of(run, t.proxy);
+    if (boat < 0) continue;
+    const bool seen = std::any_of(out.begin(), out.end(),
+                                  [&](const auto& e) { return e.first == t.proxy; });
+    if (!seen) out.emplace_back(t.proxy, boat_position(boat));
+  }
+  return out;
+}
+
+Order MissionRun::order_from(int run, const spn::OutputEvent& ev) const {
+  Order o;
+  o.run = run;
+  o.cause = ev.id;
+  o.plan = ev.plan;
+  o.place = ev.place;
+  return o;
+}
+
+void MissionRun::register_handlers(int run) {
+  spn::Runtime& rt = *runs_[static_cast<std::size_t>(run)]->runtime;
+
+  // --- Orders to the boats: every proxy token that entered the place carries them out.
+  auto for_each_boat = [this, run](const spn::OutputEvent& ev, const auto& fn) {
+    for (const auto& [proxy, position] : token_positions(run, ev)) {
+      fn(proxy, boat_of(run, proxy));
+    }
+  };
+  rt.on_output("ProxyExecutePath", [this, run, for_each_boat](const spn::OutputEvent& ev) {
+    const spn::Value* paths = field_value(ev, "paths");
+    for_each_boat(ev, [&](spn::ProxyId proxy, int boat) {
+      std::vector<Vec2> path;
+      if (paths) {
+        const auto it = paths->as_proxy_paths().find(proxy);
+        if (it != paths->as_proxy_paths().end()) path = to_path(it->second);
+      }
+      if (path.empty()) {  // nothing to do for this boat: done at once
+        post(run, [&] {
+          spn::InputEvent r;
+          r.class_name = "ProxyPathCompleted";
+          r.cause = ev.id;
+          r.relevant_proxies = {proxy};
+          return r;
+        }());
+        return;
+      }
+      reply_arrival(proxies_[static_cast<std::size_t>(boat)].execute_path(sim_, order_from(run, ev),
+                                                                          path),
+                    boat);
+    });
+  });
+  rt.on_output("ProxyGotoPoint", [this, run, for_each_boat](const spn::OutputEvent& ev) {
+    const spn::Value* point = field_value(ev, "point");
+    for_each_boat(ev, [&](spn::ProxyId /*proxy*/, int boat) {
+      const Vec2 target = point ? to_vec2(point->as_point()) : boat_position(boat);
+      proxies_[static_cast<std::size_t>(boat)].go_to(sim_, order_from(run, ev), target);
+    });
+  });
+  rt.on_output("ProxyResumePath", [this, run, for_each_boat](const spn::OutputEvent& ev) {
+    for_each_boat(ev, [&](spn::ProxyId /*proxy*/, int boat) {
+      reply_arrival(proxies_[static_cast<std::size_t>(boat)].resume(sim_, order_from(run, ev)),
+                    boat);
+    });
+  });
+  rt.on_output("ProxyStationKeep", [this, run, for_each_boat](const spn::OutputEvent& ev) {
+    const spn::Value* point = field_value(ev, "point");
+    const spn::Value* radius = field_value(ev, "radius_m");
+    for_each_boat(ev, [&](spn::ProxyId /*proxy*/, int boat) {
+      // No point: hold where the boat's last path ended (its own point), else where it is.
+      const BoatProxy& proxy = proxies_[static_cast<std::size_t>(boat)];
+      const Vec2 target = point ? to_vec2(point->as_point())
+                                : proxy.last_path_end().value_or(boat_position(boat));
+      std::optional<double> r;
+      if (radius && radius->as_double() > 0.0) r = radius->as_double();
+      proxies_[static_cast<std::size_t>(boat)].station_keep(sim_, order_from(run, ev), target, r);
+    });
+  });
+  rt.on_output("ProxyEmergencyAbort", [this, run, for_each_boat](const spn::OutputEvent& ev) {
+    for_each_boat(ev, [&](spn::ProxyId /*proxy*/, int boat) {
+      proxies_[static_cast<std::size_t>(boat)].stop(sim_, order_from(run, ev));
+    });
+  });
+
+  // --- Agent services: answered at once, computed from where the boats are now.
+  rt.on_output("AllocationRequest", [this, run](const spn::OutputEvent& ev) {
+    std::vector<spn::Point> open;  // locations already visited are not given out again
+    if (const spn::Value* v = field_value(ev, "locations")) {
+      for (const spn::Point& p : v->as_points()) {
+        const int loc = locations_->find(to_vec2(p));
+        if (loc < 0 || visit_counts_[static_cast<std::size_t>(loc)] == 0) open.push_back(p);
+      }
+    }
+    spn::InputEvent r;
+    r.class_name = "AllocationResponse";
+    r.cause = ev.id;
+    r.fields["assignment"] =
+        spn::Value::proxy_paths(services_->allocate(token_positions(run, ev), open));
+    post(run, std::move(r));
+  });
+  rt.on_output("PathRequest", [this, run](const spn::OutputEvent& ev) {
+    const spn::Value* assignment = field_value(ev, "assignment");
+    spn::InputEvent r;
+    r.class_name = "PathResponse";
+    r.cause = ev.id;
+    r.fields["paths"] = spn::Value::proxy_paths(
+        assignment ? services_->plan_paths(token_positions(run, ev), assignment->as_proxy_paths())
+                   : spn::ProxyPaths{});
+    post(run, std::move(r));
+  });
+  rt.on_output("AssembleLocationRequest", [this, run](const spn::OutputEvent& ev) {
+    const spn::Value* center = field_value(ev, "center");
+    const spn::Value* spacing = field_value(ev, "spacing_m");
+    const Vec2 c = center ? to_vec2(center->as_point()) : Vec2(0.0, 0.0);
+    const double s =
+        spacing && spacing->as_double() > 0.0 ? spacing->as_double() : spec_.assembly_spacing_m;
+    spn::InputEvent r;
+    r.class_name = "AssembleLocationResponse";
+    r.cause = ev.id;
+    r.fields["paths"] = spn::Value::proxy_paths(services_->assemble(token_positions(run, ev), c, s));
+    post(run, std::move(r));
+  });
+
+  // --- The operator: dialogs and interrupt offers (it acts on them in update()).
+  for (const char* cls :
+       {"OperatorSelectBoatList", "OperatorCreateLocations", "ProxyInterrupt", "GeneralInterrupt"}) {
+    rt.on_output(cls, [this, run](const spn::OutputEvent& ev) { operator_->on_offer(run, ev); });
+  }
+
+  // --- The recharge station: a battery swap is a timer; the battery is full when it expires.
+  rt.on_output("StartTimer", [this, run](const spn::OutputEvent& ev) {
+    const spn::Value* name = field_value(ev, "name");
+    if (!name || name->as_string() != "battery_swap") return;
+    const spn::Value* duration = field_value(ev, "duration_s");
+    const double due = sim_.time_s() + (duration ? std::max(0.0, duration->as_double()) : 0.0);
+    for (const auto& [proxy, position] : token_positions(run, ev)) {
+      swaps_.push_back(PendingSwap{boat_of(run, proxy), due});
+    }
+  });
+}
+
+}  // namespace flotilla::mission

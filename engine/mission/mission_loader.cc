@@ -1,0 +1,494 @@
+// Reads the `mission:` section of a scenario (through the same include chain as the world) and
+// checks every name against the world and the team: plan files, boats, locations, areas, points.
+#include "engine/mission/mission_loader.h"
+
+#include <set>
+
+#include "engine/core/file_io.h"
+#include "engine/core/rng.h"
+#include "engine/planning/location_generator.h"
+#include "engine/planning/path_planner.h"
+#include "engine/spn/catalogue.h"
+#include "engine/spn/plan_loader.h"
+#include "engine/world/include_loader.h"
+#include "engine/world/read_helpers.h"
+#include "engine/world/scenario_loader.h"
+
+namespace flotilla::mission {
+namespace {
+
+using world::Bound;
+using world::LayeredMap;
+using world::LayeredValue;
+
+std::vector<std::string> names_of(const std::vector<world::NamedPoint>& points) {
+  std::vector<std::string> out;
+  for (const auto& p : points) out.push_back(p.name);
+  return out;
+}
+
+std::string hint_for(const std::string& word, const std::vector<std::string>& candidates) {
+  const std::string close = closest_match(word, candidates);
+  if (!close.empty()) return "did you mean '" + close + "'?";
+  if (candidates.empty()) return "there are none";
+  std::string list;
+  for (std::size_t i = 0; i < candidates.size() && i < 8; ++i) {
+    list += (i ? ", " : "") + candidates[i];
+  }
+  return "known: " + list + (candidates.size() > 8 ? ", ..." : "");
+}
+
+// A point written as [x, y] or as the name of a named point of the world (any kind).
+std::optional<Vec2> read_point(const YamlValue& v, const world::WorldSpec& w, DiagnosticSink& sink,
+                               const std::string& what) {
+  if (v.is_scalar()) {
+    auto name = v.as_string(sink, what);
+    if (!name) return std::nullopt;
+    std::vector<std::string> known;
+    for (const auto* list : {&w.locations, &w.assembly_points, &w.recharge_stations}) {
+      for (const auto& p : *list) {
+        if (p.name == *name) return p.position_m;
+        known.push_back(p.name);
+      }
+    }
+    sink.error(v.where(), what + ": unknown point '" + *name + "'", hint_for(*name, known));
+    return std::nullopt;
+  }
+  return world::read_vec2(v, sink, what);
+}
+
+std::optional<ExecutionModel> parse_execution(const std::string& s) {
+  if (s == "interrupt") return ExecutionModel::kInterrupt;
+  if (s == "standard") return ExecutionModel::kStandard;
+  if (s == "interrupt_reassign") return ExecutionModel::kInterruptReassign;
+  if (s == "standard_reassign") return ExecutionModel::kStandardReassign;
+  return std::nullopt;
+}
+
+std::string plan_path(LayeredMap& m, const std::string& key, const std::string& fallback_rel,
+                      const std::string& base_file) {
+  LayeredValue v = m.get(key);
+  std::string rel = fallback_rel;
+  std::string base = base_file;
+  if (v.defined()) {
+    auto s = v.top().as_string(m.sink(), m.child(key));
+    if (!s) return {};
+    rel = *s;
+    base = v.top().path();
+  }
+  const std::string path = resolve_relative(base, rel);
+  if (!file_exists(path)) {
+    m.sink().error(v.defined() ? v.where() : m.where(),
+                   m.child(key) + ": plan file '" + rel + "' not found",
+                   "resolved to '" + path + "'; paths are relative to the file that names them");
+    return {};
+  }
+  return path;
+}
+
+void read_joins(const LayeredValue& v, const world::ScenarioSpec& s, DiagnosticSink& sink,
+                MissionSpec& m) {
+  std::vector<std::string> boats;
+  for (const auto& b : s.boats) boats.push_back(b.name);
+  if (!v.defined()) {
+    for (const auto& b : s.boats) m.joins.push_back({b.name, 0.0});
+    return;
+  }
+  std::set<std::string> seen;
+  for (const YamlValue& e : v.top().elements(sink, "mission.join")) {
+    LayeredMap jm(LayeredValue(e), sink, "mission.join entry");
+    if (!jm.ok()) continue;
+    JoinSpec j;
+    auto name = jm.required_string("boat");
+    j.time_s = world::read_bounded(jm, "time_s", Bound::kNonNegative, 0.0);
+    jm.finish();
+    if (!name) continue;
+    j.boat = *name;
+    if (std::find(boats.begin(), boats.end(), j.boat) == boats.end()) {
+      sink.error(jm.get("boat").where(), "mission.join: unknown boat '" + j.boat + "'",
+                 hint_for(j.boat, boats));
+      continue;
+    }
+    if (!seen.insert(j.boat).second) {
+      sink.error(jm.get("boat").where(), "mission.join: boat '" + j.boat + "' joins twice");
+      continue;
+    }
+    m.joins.push_back(j);
+  }
+  std::stable_sort(m.joins.begin(), m.joins.end(),
+                   [](const JoinSpec& a, const JoinSpec& b) { return a.time_s < b.time_s; });
+}
+
+void read_locations(const LayeredValue& v, world::ScenarioSpec& s, DiagnosticSink& sink,
+                    MissionSpec& m, double clearance_m) {
+  world::WorldSpec& w = s.world;
+  auto all = [&] {
+    for (std::size_t i = 0; i < w.locations.size(); ++i) m.locations.push_back(static_cast<int>(i));
+  };
+  if (!v.defined()) {
+    all();
+    return;
+  }
+  const YamlValue& top = v.top();
+  if (top.is_scalar()) {
+    auto word = top.as_string(sink, "mission.locations");
+    if (word && *word == "all") {
+      all();
+    } else if (word) {
+      sink.error(top.where(), "mission.locations must be 'all', a list of location names or "
+                              "{random: N}, got '" + *word + "'");
+    }
+    return;
+  }
+  if (top.is_sequence()) {
+    const std::vector<std::string> known = names_of(w.locations);
+    std::set<int> seen;
+    for (const YamlValue& e : top.elements(sink, "mission.locations")) {
+      auto name = e.as_string(sink, "mission.locations entry");
+      if (!name) continue;
+      auto it = std::find(known.begin(), known.end(), *name);
+      if (it == known.end()) {
+        sink.error(e.where(), "mission.locations: unknown location '" + *name + "'",
+                   hint_for(*name, known));
+        continue;
+      }
+      const int index = static_cast<int>(it - known.begin());
+      if (!seen.insert(index).second) {
+        sink.error(e.where(), "mission.locations: location '" + *name + "' is listed twice");
+        continue;
+      }
+      m.locations.push_back(index);
+    }
+    return;
+  }
+  LayeredMap rm(v, sink, "mission.locations");
+  if (!rm.ok()) return;
+  auto count = rm.required_double("random");
+  const double spacing = world::read_bounded(rm, "min_spacing_m", Bound::kPositive, 10.0);
+  const std::string region_name = rm.optional_string("area", "");
+  rm.finish();
+  if (!count) return;
+  if (*count < 1 || *count != static_cast<int>(*count)) {
+    sink.error(rm.get("random").where(), "mission.locations.random must be a whole number >= 1");
+    return;
+  }
+  const Polygon* region = nullptr;
+  if (!region_name.empty()) {
+    std::vector<std::string> areas;
+    for (const auto& a : w.areas) {
+      if (a.name == region_name) region = &a.polygon;
+      areas.push_back(a.name);
+    }
+    if (!region) {
+      sink.error(rm.get("area").where(), "mission.locations.area: unknown area '" + region_name +
+                                             "'", hint_for(region_name, areas));
+      return;
+    }
+  }
+  if (sink.has_errors()) return;  // the world may be broken: do not place points in it
+  RngStream rng(derive_seed(s.sim.seed, "mission/locations"));
+  const planning::PathPlanner planner(w, planning::PlannerOptions{clearance_m});
+  std::vector<Vec2> points;
+  try {
+    planning::LocationRequest request;
+    request.count = static_cast<int>(*count);
+    request.min_spacing_m = spacing;
+    if (region) request.region = *region;
+    if (!s.boats.empty()) request.reachable_from = s.boats.front().position_m;
+    points = planning::generate_locations(planner, request, rng);
+  } catch (const std::invalid_argument& e) {
+    sink.error(rm.get("random").where(), std::string("mission.locations: ") + e.what(),
+               "lower the count or min_spacing_m");
+    return;
+  }
+  for (const Vec2& p : points) {
+    world::NamedPoint np;
+    np.name = "R" + std::to_string(w.locations.size() + 1);
+    np.position_m = p;
+    np.where = rm.get("random").where();
+    m.locations.push_back(static_cast<int>(w.locations.size()));
+    w.locations.push_back(np);
+  }
+}
+
+void read_allocation(const LayeredValue& v, DiagnosticSink& sink, MissionSpec& ms) {
+  if (!v.defined()) return;
+  LayeredMap m(v, sink, "mission.allocation");
+  if (!m.ok()) return;
+  const std::string bid = m.optional_string("bid", "cost_increase");
+  if (bid == "cost_increase") {
+    ms.allocation_bid = planning::AuctionBid::kCostIncrease;
+  } else if (bid == "total_cost") {
+    ms.allocation_bid = planning::AuctionBid::kTotalCost;
+  } else {
+    sink.error(m.get("bid").where(), "mission.allocation.bid: unknown bid '" + bid + "'",
+               hint_for(bid, {"cost_increase", "total_cost"}));
+  }
+  const std::string order = m.optional_string("order", "input");
+  if (order == "input") {
+    ms.allocation_order = planning::AuctionOrder::kInputOrder;
+  } else if (order == "cheapest_first") {
+    ms.allocation_order = planning::AuctionOrder::kCheapestFirst;
+  } else {
+    sink.error(m.get("order").where(), "mission.allocation.order: unknown order '" + order + "'",
+               hint_for(order, {"input", "cheapest_first"}));
+  }
+  m.finish();
+}
+
+void read_operator(const LayeredValue& v, DiagnosticSink& sink, OperatorSpec& op) {
+  if (!v.defined()) return;
+  LayeredMap m(v, sink, "mission.operator");
+  if (!m.ok()) return;
+  op.reaction_delay_s = world::read_bounded(m, "reaction_delay_s", Bound::kNonNegative, 0.0);
+  auto clicks = [&](const char* key, int fallback) {
+    const double c = world::read_bounded(m, key, Bound::kNonNegative, static_cast<double>(fallback));
+    return static_cast<int>(c);
+  };
+  op.clicks_per_point = clicks("clicks_per_point", 1);
+  op.clicks_per_boat = clicks("clicks_per_boat", 1);
+  op.clicks_per_button = clicks("clicks_per_button", 1);
+  m.finish();
+}
+
+void read_incidents(const LayeredValue& v, const world::ScenarioSpec& s, DiagnosticSink& sink,
+                    MissionSpec& ms) {
+  if (!v.defined()) return;
+  LayeredMap m(v, sink, "mission.incidents");
+  if (!m.ok()) return;
+  if (LayeredValue a = m.get("general_alarm"); a.defined()) {
+    LayeredMap am(a, sink, "mission.incidents.general_alarm");
+    if (am.ok()) {
+      GeneralAlarmSpec& g = ms.alarms;
+      const double count = world::read_bounded(am, "count", Bound::kNonNegative, 1.0);
+      g.count = static_cast<int>(count);
+      g.duration_s = world::read_bounded(am, "duration_s", Bound::kPositive, g.duration_s);
+      g.gap_s = world::read_bounded(am, "gap_s", Bound::kNonNegative, g.gap_s);
+      if (LayeredValue win = am.get("window_s"); win.defined()) {
+        if (auto w = win.top().as_vector(sink, "mission.incidents.general_alarm.window_s", 2)) {
+          if (!((*w)[0] >= 0.0 && (*w)[1] > (*w)[0])) {
+            sink.error(win.where(), "mission.incidents.general_alarm.window_s must be [start, end] "
+                                    "with 0 <= start < end");
+          } else {
+            g.window_start_s = (*w)[0];
+            g.window_end_s = (*w)[1];
+          }
+        }
+      }
+      am.finish();
+    }
+  }
+  if (LayeredValue p = m.get("battery_pullout"); p.defined()) {
+    LayeredMap pm(p, sink, "mission.incidents.battery_pullout");
+    if (pm.ok()) {
+      ms.pullout.enabled = true;
+      ms.pullout.swap_time_s =
+          world::read_bounded(pm, "swap_time_s", Bound::kNonNegative, ms.pullout.swap_time_s);
+      ms.pullout.station = pm.optional_string("station", "");
+      if (!ms.pullout.station.empty()) {
+        const auto known = names_of(s.world.recharge_stations);
+        if (std::find(known.begin(), known.end(), ms.pullout.station) == known.end()) {
+          sink.error(pm.get("station").where(),
+                     "mission.incidents.battery_pullout: unknown recharge station '" +
+                         ms.pullout.station + "'",
+                     hint_for(ms.pullout.station, known));
+        }
+      }
+      if (s.world.recharge_stations.empty()) {
+        sink.error(pm.where(), "mission.incidents.battery_pullout needs a recharge station",
+                   "add world.recharge_stations");
+      }
+      pm.finish();
+    }
+  }
+  if (LayeredValue d = m.get("dangerous_area"); d.defined()) {
+    LayeredMap dm(d, sink, "mission.incidents.dangerous_area");
+    if (dm.ok()) {
+      DangerousAreaSpec da;
+      auto area = dm.required_string("area");
+      const double inside = world::read_bounded(dm, "boats_inside", Bound::kPositive, 2.0);
+      da.boats_inside = static_cast<int>(inside);
+      if (da.boats_inside < 2) {
+        sink.error(dm.get("boats_inside").where(),
+                   "mission.incidents.dangerous_area.boats_inside must be >= 2",
+                   "one boat alone inside needs no interrupt (thesis 5.4.2)");
+      }
+      if (area) {
+        da.area = *area;
+        std::vector<std::string> known;
+        bool found = false;
+        for (const auto& a : s.world.areas) {
+          known.push_back(a.name);
+          found = found || a.name == *area;
+        }
+        if (!found) {
+          sink.error(dm.get("area").where(),
+                     "mission.incidents.dangerous_area: unknown area '" + *area + "'",
+                     hint_for(*area, known));
+        }
+        ms.dangerous_area = da;
+      }
+      dm.finish();
+    }
+  }
+  m.finish();
+}
+
+void read_station(const LayeredValue& v, const world::WorldSpec& w, DiagnosticSink& sink,
+                  MissionSpec& ms) {
+  if (!v.defined()) return;
+  LayeredMap m(v, sink, "mission.station");
+  if (!m.ok()) return;
+  StationSpec st;
+  LayeredValue point = m.required("point");
+  std::optional<Vec2> p;
+  if (point.defined()) p = read_point(point.top(), w, sink, "mission.station.point");
+  st.radius_m = world::read_bounded(m, "radius_m", Bound::kPositive, st.radius_m);
+  if (LayeredValue to = m.get("move_to"); to.defined()) {
+    st.move_to_m = read_point(to.top(), w, sink, "mission.station.move_to");
+    st.move_at_s = world::read_bounded(m, "move_at_s", Bound::kNonNegative, 0.0);
+  } else if (m.get("move_at_s").defined()) {
+    sink.error(m.get("move_at_s").where(), "mission.station.move_at_s needs move_to");
+  }
+  m.finish();
+  if (!p) return;
+  st.point_m = *p;
+  auto check_water = [&](const Vec2& q) {
+    if (!contains(w.water, q)) {
+      sink.error(m.where(), "mission.station: point " + world::format_point(q) +
+                                " is not on the water");
+    }
+  };
+  check_water(st.point_m);
+  if (st.move_to_m) check_water(*st.move_to_m);
+  ms.station = st;
+}
+
+MissionSpec read_mission(const LayeredValue& v, world::ScenarioSpec& s, DiagnosticSink& sink) {
+  MissionSpec ms;
+  ms.where = v.where();
+  LayeredMap m(v, sink, "mission");
+  if (!m.ok()) return ms;
+  LayeredValue plan = m.required("plan");
+  if (plan.defined()) {
+    if (auto rel = plan.top().as_string(sink, "mission.plan")) {
+      ms.plan_path = resolve_relative(plan.top().path(), *rel);
+      if (!file_exists(ms.plan_path)) {
+        sink.error(plan.where(), "mission.plan: plan file '" + *rel + "' not found",
+                   "resolved to '" + ms.plan_path + "'; paths are relative to the file that "
+                   "names them");
+        ms.plan_path.clear();
+      }
+    }
+  }
+  const std::string exec = m.optional_string("execution", "interrupt");
+  if (auto e = parse_execution(exec)) {
+    ms.execution = *e;
+  } else {
+    sink.error(m.get("execution").where(), "mission.execution: unknown execution model '" + exec +
+                                               "'",
+               hint_for(exec, {"interrupt", "standard", "interrupt_reassign", "standard_reassign"}));
+  }
+  const std::string base = ms.plan_path.empty() ? s.source_path : ms.plan_path;
+  if (is_standard(ms.execution) && !ms.plan_path.empty()) {
+    ms.assemble_plan_path = plan_path(m, "assemble_plan", "assemble.yaml", base);
+    ms.recharge_plan_path = plan_path(m, "recharge_plan", "recharge.yaml", base);
+    ms.traverse_plan_path = plan_path(m, "traverse_plan", "traverse_area_standalone.yaml", base);
+  } else {
+    m.allow({"assemble_plan", "recharge_plan", "traverse_plan"});
+  }
+  ms.speed_mps = world::read_bounded(m, "speed_mps", Bound::kPositive, 0.0);
+  ms.arrival_radius_m = world::read_bounded(m, "arrival_radius_m", Bound::kPositive, 3.0);
+  ms.path_clearance_m = world::read_bounded(m, "path_clearance_m", Bound::kPositive, 4.0);
+  ms.assembly_spacing_m = world::read_bounded(m, "assembly_spacing_m", Bound::kPositive, 12.0);
+  ms.end_when_complete = m.optional_bool("end_when_complete", true);
+  ms.assembly_point = m.optional_string("assembly_point", "");
+  if (!ms.assembly_point.empty()) {
+    const auto known = names_of(s.world.assembly_points);
+    if (std::find(known.begin(), known.end(), ms.assembly_point) == known.end()) {
+      sink.error(m.get("assembly_point").where(),
+                 "mission.assembly_point: unknown assembly point '" + ms.assembly_point + "'",
+                 hint_for(ms.assembly_point, known));
+    }
+  }
+  read_allocation(m.get("allocation"), sink, ms);
+  read_joins(m.get("join"), s, sink, ms);
+  read_locations(m.get("locations"), s, sink, ms, ms.path_clearance_m);
+  read_operator(m.get("operator"), sink, ms.op);
+  read_incidents(m.get("incidents"), s, sink, ms);
+  read_station(m.get("station"), s.world, sink, ms);
+  if (ms.alarms.count > 0 && s.world.assembly_points.empty()) {
+    sink.error(m.where(), "mission: a general alarm needs an assembly point",
+               "add world.assembly_points");
+  }
+  m.finish();
+  return ms;
+}
+
+std::shared_ptr<const spn::PlanLibrary> load_plan_into(const std::string& path,
+                                                       DiagnosticSink& sink) {
+  if (path.empty()) return nullptr;
+  static const auto catalogue =
+      std::make_shared<const spn::EventCatalogue>(spn::EventCatalogue::standard());
+  DiagnosticSink plan_sink;
+  auto library = spn::load_plan(path, catalogue, plan_sink);
+  for (const Diagnostic& d : plan_sink.diagnostics()) {
+    if (d.severity == Severity::kError) sink.add(d);
+  }
+  return library;
+}
+
+}  // namespace
+
+const char* to_string(ExecutionModel m) {
+  switch (m) {
+    case ExecutionModel::kInterrupt: return "interrupt";
+    case ExecutionModel::kStandard: return "standard";
+    case ExecutionModel::kInterruptReassign: return "interrupt_reassign";
+    case ExecutionModel::kStandardReassign: return "standard_reassign";
+  }
+  return "?";
+}
+
+bool is_standard(ExecutionModel m) {
+  return m == ExecutionModel::kStandard || m == ExecutionModel::kStandardReassign;
+}
+
+bool is_reassign(ExecutionModel m) {
+  return m == ExecutionModel::kInterruptReassign || m == ExecutionModel::kStandardReassign;
+}
+
+MissionScenario load_mission_scenario_text(const std::string& text, const std::string& path,
+                                           std::optional<std::uint64_t> seed) {
+  MissionScenario out;
+  out.scenario = world::load_scenario_text(text, path);  // throws on errors of the scenario
+  if (seed) out.scenario.sim.seed = *seed;  // before the random locations are drawn from it
+  DiagnosticSink sink;
+  const LayeredValue root = world::load_include_chain(text, path, sink);
+  if (root.is_map()) {
+    LayeredMap m(root, sink, "scenario");
+    LayeredValue mission = m.get("mission");
+    if (mission.defined()) {
+      out.mission = read_mission(mission, out.scenario, sink);
+      const MissionSpec& ms = *out.mission;
+      out.plan = load_plan_into(ms.plan_path, sink);
+      out.assemble_plan = load_plan_into(ms.assemble_plan_path, sink);
+      out.recharge_plan = load_plan_into(ms.recharge_plan_path, sink);
+      out.traverse_plan = load_plan_into(ms.traverse_plan_path, sink);
+    }
+  }
+  sink.throw_if_errors();
+  for (const Diagnostic& d : sink.diagnostics()) out.scenario.warnings.push_back(d);
+  return out;
+}
+
+MissionScenario load_mission_scenario(const std::string& path, std::optional<std::uint64_t> seed) {
+  auto text = read_file(path);
+  if (!text) {
+    throw LoadError(SourceLocation{path, 0, 0}, "cannot read scenario file",
+                    "check the path; built-in scenarios are named builtin:worlds/<name>.yaml");
+  }
+  return load_mission_scenario_text(*text, path, seed);
+}
+
+}  // namespace flotilla::mission

@@ -1,0 +1,69 @@
+// The mission summary as JSON and as text.
+#include "engine/mission/mission_summary.h"
+
+#include <cstdio>
+
+#include <nlohmann/json.hpp>
+
+namespace flotilla::mission {
+
+std::string add_mission_summary(const std::string& run_json, const MissionStats& s) {
+  nlohmann::ordered_json boats = nlohmann::ordered_json::array();
+  for (const BoatMissionStats& b : s.boats) {
+    boats.push_back({{"name", b.name},
+                     {"locations_visited", b.locations_visited},
+                     {"idle_s", b.idle_s},
+                     {"recharges", b.recharges}});
+  }
+  nlohmann::ordered_json marking = nlohmann::ordered_json::object();
+  for (const auto& [place, tokens] : s.final_marking) marking[place] = tokens;
+  nlohmann::ordered_json clicks = nlohmann::ordered_json::object();
+  for (const auto& [action, n] : s.clicks_by_action) clicks[action] = n;
+  nlohmann::ordered_json m = {{"plan", s.plan},
+                              {"execution", s.execution},
+                              {"plan_completed", s.plan_completed},
+                              {"completion_time_s", s.completion_time_s},
+                              {"locations", s.locations},
+                              {"locations_visited", s.locations_visited},
+                              {"operator_clicks", s.operator_clicks},
+                              {"clicks_by_action", clicks},
+                              {"recharges", s.recharges},
+                              {"alarms", s.alarms},
+                              {"plan_starts", s.plan_starts},
+                              {"boats", boats},
+                              {"final_marking", marking}};
+  nlohmann::ordered_json j = nlohmann::ordered_json::parse(run_json);
+  j["mission"] = m;
+  return j.dump(2) + "\n";
+}
+
+std::string mission_summary_text(const MissionStats& s) {
+  std::string out;
+  char buf[256];
+  std::string status = "not completed";
+  if (s.plan_completed) {
+    std::snprintf(buf, sizeof buf, "completed at %.1f s", s.completion_time_s);
+    status = buf;
+  }
+  std::snprintf(buf, sizeof buf,
+                "  mission %s (%s): %s, %d/%d locations, %d clicks, %d recharges, %d alarms\n",
+                s.plan.c_str(), s.execution.c_str(), status.c_str(), s.locations_visited,
+                s.locations, s.operator_clicks, s.recharges, s.alarms);
+  out += buf;
+  out += "    clicks:";
+  for (const auto& [action, n] : s.clicks_by_action) out += " " + action + "=" + std::to_string(n);
+  out += "\n";
+  for (const BoatMissionStats& b : s.boats) {
+    std::snprintf(buf, sizeof buf, "    %-12s %3d locations visited, idle %7.1f s, %d recharges\n",
+                  b.name.c_str(), b.locations_visited, b.idle_s, b.recharges);
+    out += buf;
+  }
+  if (!s.final_marking.empty()) {
+    out += "    final marking:";
+    for (const auto& [place, tokens] : s.final_marking) out += " " + place + "[" + tokens + "]";
+    out += "\n";
+  }
+  return out;
+}
+
+}  // namespace flotilla::mission

@@ -1,0 +1,60 @@
+// ScenarioRun: load, apply the overrides, build the loop and the mission layer, step to the end.
+#include "engine/mission/scenario_run.h"
+
+#include <stdexcept>
+
+#include "engine/sim/scenario_setup.h"
+
+namespace flotilla::mission {
+
+ScenarioRun::ScenarioRun(const std::string& path, const RunOverrides& overrides)
+    : scenario_(std::make_unique<MissionScenario>(load_mission_scenario(path, overrides.seed))) {
+  build(overrides);
+}
+
+ScenarioRun::ScenarioRun(MissionScenario scenario, const RunOverrides& overrides)
+    : scenario_(std::make_unique<MissionScenario>(std::move(scenario))) {
+  if (overrides.seed && scenario_->mission) {
+    throw std::invalid_argument(
+        "ScenarioRun: a seed override of a loaded mission must be given to the loader");
+  }
+  build(overrides);
+}
+
+ScenarioRun::~ScenarioRun() = default;
+
+void ScenarioRun::build(const RunOverrides& o) {
+  world::ScenarioSpec& s = scenario_->scenario;
+  if (o.seed) s.sim.seed = *o.seed;
+  if (o.duration_s) {
+    if (!(*o.duration_s > 0.0)) throw std::invalid_argument("--duration must be positive");
+    s.sim.duration_s = *o.duration_s;
+  }
+  if (o.fidelity && *o.fidelity != s.sim.fidelity) {
+    s.sim.fidelity = *o.fidelity;
+    s.sim.dt_s = sim::default_dt_s(*o.fidelity);
+  }
+  sim_ = std::make_unique<sim::Simulation>(s, sim::load_boat_models(s));
+  if (scenario_->mission) mission_ = std::make_unique<MissionRun>(*sim_, *scenario_);
+}
+
+bool ScenarioRun::finished() const {
+  if (sim_->finished()) return true;
+  return mission_ && mission_->plan_completed() && scenario_->mission->end_when_complete;
+}
+
+std::string ScenarioRun::run_to_end() {
+  while (!finished()) sim_->step();
+  return end_reason();
+}
+
+std::string ScenarioRun::end_reason() const {
+  if (mission_ && mission_->plan_completed() && scenario_->mission->end_when_complete &&
+      sim_->tick() < sim_->duration_ticks()) {
+    return "plan_completed";
+  }
+  if (sim_->tick() < sim_->duration_ticks()) return "idle";
+  return "duration";
+}
+
+}  // namespace flotilla::mission

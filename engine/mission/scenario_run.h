@@ -1,0 +1,58 @@
+// One run of a scenario file, with or without a mission: loads it (overrides applied), builds the
+// Simulation and, when the scenario has a `mission:` section, the MissionRun that drives it. The
+// CLI, the tests and the benchmarks all run scenarios through this.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "engine/mission/mission_loader.h"
+#include "engine/mission/mission_run.h"
+#include "engine/sim/simulation.h"
+
+namespace flotilla::mission {
+
+struct RunOverrides {
+  std::optional<std::uint64_t> seed;
+  std::optional<double> duration_s;  // must be > 0
+  std::optional<world::Fidelity> fidelity;
+};
+
+class ScenarioRun {
+ public:
+  // Throws LoadError (scenario, mission, plans or boat models) and std::invalid_argument for a
+  // bad override.
+  explicit ScenarioRun(const std::string& path, const RunOverrides& overrides = {});
+  explicit ScenarioRun(MissionScenario scenario, const RunOverrides& overrides = {});
+  ~ScenarioRun();
+  ScenarioRun(const ScenarioRun&) = delete;
+  ScenarioRun& operator=(const ScenarioRun&) = delete;
+
+  const MissionScenario& scenario() const { return *scenario_; }
+  sim::Simulation& simulation() { return *sim_; }
+  const sim::Simulation& simulation() const { return *sim_; }
+  // The mission layer (null for a scenario without a `mission:` section).
+  MissionRun* mission() { return mission_.get(); }
+  const MissionRun* mission() const { return mission_.get(); }
+
+  void add_observer(sim::StepObserver* observer) { sim_->add_observer(observer); }
+  // The duration is reached, the scenario's stop-when-idle holds, or the plan completed and the
+  // mission ends with it (end_when_complete).
+  bool finished() const;
+  void step() { sim_->step(); }
+  // Steps until finished(); returns the end reason (see end_reason()).
+  std::string run_to_end();
+  // "plan_completed", "idle" or "duration" (for a run that finished).
+  std::string end_reason() const;
+
+ private:
+  void build(const RunOverrides& overrides);
+
+  std::unique_ptr<MissionScenario> scenario_;
+  std::unique_ptr<sim::Simulation> sim_;
+  std::unique_ptr<MissionRun> mission_;
+};
+
+}  // namespace flotilla::mission

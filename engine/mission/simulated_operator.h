@@ -1,0 +1,109 @@
+// The simulated operator of the thesis' execution model (5.4.1): always takes the correct action
+// the plan offers. It selects boats, enters the locations still to visit, triggers the right
+// interrupt for an incident with the right boats and ends it when the incident is over (interrupt
+// models), or aborts the plan, runs the plan that resolves the incident and starts the plan again
+// (standard models). Every action is recorded with its time and counted in clicks by the click
+// model of docs/mission-format.md; a reaction delay separates noticing from acting.
+#pragma once
+
+#include <map>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "engine/mission/mission_control.h"
+#include "engine/mission/mission_spec.h"
+#include "engine/spn/event.h"
+
+namespace flotilla::mission {
+
+// Interrupt names the operator triggers (the plans' ProxyInterrupt / OperatorInterruptReceived).
+inline constexpr const char* kAlarmInterrupt = "manned_boat";
+inline constexpr const char* kRechargeInterrupt = "recharge";
+inline constexpr const char* kDangerInterrupt = "dangerous_area";
+inline constexpr const char* kStationInterrupt = "move_station";
+
+struct AlarmWindow {
+  double start_s = 0.0;
+  double end_s = 0.0;
+};
+
+// Alarm times from the scenario's seed: `count` starts uniform in the window, sorted, then pushed
+// apart so each starts at least gap_s after the previous one ended.
+std::vector<AlarmWindow> schedule_alarms(const GeneralAlarmSpec& spec, std::uint64_t seed);
+
+class SimulatedOperator {
+ public:
+  SimulatedOperator(const MissionSpec& spec, MissionControl& control,
+                    std::vector<AlarmWindow> alarms);
+
+  // --- What it is shown (called from the runtimes' handlers: it only remembers).
+  void on_offer(int run, const spn::OutputEvent& event);
+  // --- What it notices.
+  void on_battery_critical(int boat);
+  void on_recharged(int boat);
+  void on_area(int boat, bool inside);
+  void on_run_finished(int run);
+
+  // Acts on everything due now. Returns true when it did something (the caller then lets the plan
+  // runtimes process what it posted and calls again).
+  bool update();
+
+  int clicks() const { return clicks_; }
+  const std::map<std::string, int>& clicks_by_action() const { return by_action_; }
+  int alarms_raised() const { return alarms_raised_; }
+  const std::vector<AlarmWindow>& alarms() const { return alarms_; }
+
+ private:
+  struct Offer {
+    int run = 0;
+    spn::OutputId cause = 0;
+    std::string kind;  // select_boats, create_locations
+    double seen_s = 0.0;
+  };
+  struct Alarm {
+    AlarmWindow window;
+    bool begun = false, triggered = false, ended = false;
+    int assemble_run = -1;  // standard models
+  };
+  struct Pullout {
+    int boat = -1;
+    double seen_s = 0.0;
+    bool handled = false;
+    int recharge_run = -1;  // standard models
+  };
+
+  bool due(double seen_s) const;
+  void act(const std::string& action, int clicks, int boat = -1);
+  void incident(const char* kind, const char* name, int boat, double index);
+  bool answer_offers();
+  bool handle_alarms();
+  bool handle_pullouts();
+  bool handle_danger();
+  bool handle_station();
+  bool maybe_restart();
+  std::vector<int> available_boats() const;
+  bool main_blocked() const;  // standard models: something keeps the plan from restarting
+
+  const MissionSpec& spec_;
+  MissionControl& control_;
+  std::vector<Alarm> alarms_state_;
+  std::vector<AlarmWindow> alarms_;
+  std::vector<Offer> offers_;
+  std::map<std::pair<int, std::string>, spn::OutputId> proxy_offers_;  // (run, name) -> cause
+  std::vector<Pullout> pullouts_;
+  std::set<int> away_;         // boats out of the team (standard models: recharging)
+  std::set<int> inside_;       // boats inside the dangerous area
+  std::set<int> traversing_;   // boats sent to the traverse sub-mission (interrupt models)
+  bool danger_active_ = false;
+  int danger_count_ = 0;
+  int traverse_run_ = -1;      // standard models
+  bool started_ = false;
+  bool station_moved_ = false;
+  int clicks_ = 0;
+  int alarms_raised_ = 0;
+  std::map<std::string, int> by_action_;
+};
+
+}  // namespace flotilla::mission

@@ -1,0 +1,91 @@
+// Issue 4, test 3: clv_dangerous_area with three boats entering the reed bed together. At no
+// control tick do two boats move inside the area (the operator steps in at the control tick a
+// second boat is seen inside), and the plan ends only when every boat has finished its path.
+#include <gtest/gtest.h>
+
+#include "engine/core/geometry.h"
+#include "tests/mission/mission_test_util.h"
+
+namespace flotilla::mission {
+namespace {
+
+using testing::data_path;
+using testing::MissionRecorder;
+
+// At every control tick: of the boats the operator saw inside the area (their positions when the
+// mission hook ran), how many were moving after it acted (their controller modes during the
+// following physics steps). The operator's reaction time is thus one control period (50 ms).
+class AreaWatch : public sim::StepObserver {
+ public:
+  explicit AreaWatch(Polygon area) : area_(std::move(area)) {}
+  void on_step(const sim::Simulation& sim, const std::vector<sim::SimEvent>& /*events*/) override {
+    const int n = sim.boat_count();
+    if (sim.tick() % sim.control_divisor() == 0) {  // the state the next hook sees
+      seen_inside_.assign(static_cast<std::size_t>(n), 0);
+      for (int b = 0; b < n; ++b) {
+        if (contains(area_, sim.kinematics(b).position_m.head<2>())) {
+          seen_inside_[static_cast<std::size_t>(b)] = 1;
+          entered.insert(b);
+        }
+      }
+      return;
+    }
+    if ((sim.tick() - 1) % sim.control_divisor() != 0 || seen_inside_.empty()) return;
+    int moving = 0;  // the hook ran at the start of this tick
+    for (int b = 0; b < n; ++b) {
+      if (!seen_inside_[static_cast<std::size_t>(b)]) continue;
+      const sim::ControlMode m = sim.controller(b).mode();
+      if (m == sim::ControlMode::kPath || m == sim::ControlMode::kGoto) ++moving;
+    }
+    if (moving > max_moving) {
+      max_moving = moving;
+      at_s = sim.time_s();
+    }
+  }
+  int max_moving = 0;
+  double at_s = 0.0;
+  std::set<int> entered;
+
+ private:
+  Polygon area_;
+  std::vector<char> seen_inside_;
+};
+
+TEST(MissionDanger, OneBoatAtATimeMovesInsideAndThePlanWaitsForAll) {
+  ScenarioRun run(data_path("strait_danger.yaml"));
+  MissionRecorder rec;
+  run.add_observer(&rec);
+  sim::Simulation& sim = run.simulation();
+  Polygon reeds;
+  for (const auto& a : sim.scenario().world.areas) {
+    if (a.name == "reeds") reeds = a.polygon;
+  }
+  AreaWatch watch(reeds);
+  run.add_observer(&watch);
+  MissionRun& mission = *run.mission();
+  run.run_to_end();
+  ASSERT_TRUE(mission.plan_completed()) << "ended at " << sim.time_s() << " s";
+
+  EXPECT_EQ(watch.entered.size(), 3u) << "all three boats should cross the reed bed";
+  EXPECT_LE(watch.max_moving, 1) << watch.max_moving << " boats moving inside at "
+                                 << watch.at_s << " s";
+  EXPECT_GE(rec.first_time("incident_begin", "dangerous_area"), 0.0);
+  EXPECT_GE(rec.first_time("operator_action", "trigger_interrupt:dangerous_area"), 0.0);
+
+  // The plan ends after the last visit, with every boat's token in the end place.
+  double last_visit = 0.0;
+  for (const auto& r : rec.of_kind("location_visited")) last_visit = std::max(last_visit, r.time_s);
+  EXPECT_GE(mission.stats().completion_time_s, last_visit);
+  const spn::Runtime& rt = mission.main_runtime();
+  int in_end = 0;
+  for (const spn::Token& t : rt.tokens(mission.main_mission(), "end")) {
+    in_end += t.kind == spn::TokenKind::kProxy ? 1 : 0;
+  }
+  EXPECT_EQ(in_end, 3);
+  for (std::size_t i = 0; i < mission.visit_counts().size(); ++i) {
+    EXPECT_EQ(mission.visit_counts()[i], 1) << "location " << i;
+  }
+}
+
+}  // namespace
+}  // namespace flotilla::mission

@@ -1,0 +1,85 @@
+// Issue 4, test 2: clv_interrupts with a battery pull-out on the physics. Only the low boat leaves
+// for the dock; while it is away and recharging the other boats keep visiting their locations; it
+// comes back and finishes its own.
+#include <gtest/gtest.h>
+
+#include "tests/mission/mission_test_util.h"
+
+namespace flotilla::mission {
+namespace {
+
+using testing::data_path;
+using testing::MissionRecorder;
+
+TEST(MissionPullout, OnlyTheLowBoatLeavesAndTheOthersKeepVisiting) {
+  ScenarioRun run(data_path("lake_pullout.yaml"));
+  MissionRecorder rec;
+  run.add_observer(&rec);
+  MissionRun& mission = *run.mission();
+  sim::Simulation& sim = run.simulation();
+  const int boats = sim.boat_count();
+  const int low = sim.boat_index("bravo");
+  const Vec2 dock = sim.scenario().world.recharge_stations.front().position_m;
+  double closest_to_dock = 1e9;
+  while (!run.finished()) {
+    run.step();
+    const Vec2 here = sim.kinematics(low).position_m.head<2>();
+    closest_to_dock = std::min(closest_to_dock, (here - dock).norm());
+  }
+  ASSERT_TRUE(mission.plan_completed()) << "ended at " << sim.time_s() << " s";
+
+  // The interrupt: triggered for bravo alone; its end is the recharged battery.
+  const auto triggers = rec.of_kind("operator_action");
+  double t_trigger = -1.0;
+  for (const auto& r : triggers) {
+    if (r.detail == "trigger_interrupt:recharge") {
+      EXPECT_EQ(r.boat, "bravo");
+      if (t_trigger < 0.0) t_trigger = r.time_s;
+    }
+  }
+  ASSERT_GT(t_trigger, 0.0) << "bravo's battery never reached its critical level";
+  double t_recharged = -1.0;
+  for (const auto& r : rec.of_kind("incident_end")) {
+    if (r.detail == "battery_pullout" && t_recharged < 0.0) t_recharged = r.time_s;
+  }
+  ASSERT_GT(t_recharged, t_trigger);
+  EXPECT_LT(closest_to_dock, 4.0) << "bravo should reach the dock";
+
+  // During the interrupt only the others visit locations; bravo visits some after it.
+  int others_during = 0, low_during = 0, low_after = 0;
+  for (const auto& r : rec.of_kind("location_visited")) {
+    const bool during = r.time_s > t_trigger && r.time_s < t_recharged;
+    if (r.boat == "bravo") {
+      low_during += during ? 1 : 0;
+      low_after += r.time_s >= t_recharged ? 1 : 0;
+    } else {
+      others_during += during ? 1 : 0;
+    }
+  }
+  EXPECT_GT(others_during, 0) << "the other boats should keep visiting while bravo recharges";
+  EXPECT_EQ(low_during, 0);
+  EXPECT_GT(low_after, 0) << "bravo should come back and finish its own locations";
+
+  const MissionStats stats = mission.stats();
+  for (const BoatMissionStats& b : stats.boats) {
+    EXPECT_EQ(b.recharges, b.name == "bravo" ? 1 : 0) << b.name;
+  }
+  for (const auto& r : rec.of_kind("boat_state")) {
+    if (r.detail == "recharging") {
+      EXPECT_EQ(r.boat, "bravo");
+    }
+  }
+  // Nothing lost, nothing reassigned.
+  for (std::size_t i = 0; i < mission.visit_counts().size(); ++i) {
+    EXPECT_EQ(mission.visit_counts()[i], 1) << "location " << i;
+  }
+  const auto allocated = testing::assignment_by_boat(mission, boats);
+  const auto visited = testing::visited_by_boat(mission);
+  for (int b = 0; b < boats; ++b) {
+    EXPECT_EQ(visited[static_cast<std::size_t>(b)], allocated[static_cast<std::size_t>(b)])
+        << sim.boat_name(b);
+  }
+}
+
+}  // namespace
+}  // namespace flotilla::mission
