@@ -399,7 +399,7 @@ MissionSpec read_mission(const LayeredValue& v, world::ScenarioSpec& s, Diagnost
   }
   ms.speed_mps = world::read_bounded(m, "speed_mps", Bound::kPositive, 0.0);
   ms.arrival_radius_m = world::read_bounded(m, "arrival_radius_m", Bound::kPositive, 3.0);
-  ms.path_clearance_m = world::read_bounded(m, "path_clearance_m", Bound::kPositive, 4.0);
+  ms.path_clearance_m = world::read_bounded(m, "path_clearance_m", Bound::kPositive, 12.0);
   ms.assembly_spacing_m = world::read_bounded(m, "assembly_spacing_m", Bound::kPositive, 12.0);
   ms.end_when_complete = m.optional_bool("end_when_complete", true);
   ms.assembly_point = m.optional_string("assembly_point", "");

@@ -64,6 +64,7 @@ class MissionRun : public sim::ControlHook, public sim::StepObserver, public Mis
   const std::vector<std::vector<int>>& visits_by_boat() const { return visits_by_boat_; }
   const SimulatedOperator& simulated_operator() const { return *operator_; }
   const LocationIndex& locations() const { return *locations_; }
+  const BoatProxy& proxy(int boat) const { return proxies_.at(static_cast<std::size_t>(boat)); }
   const planning::PathPlanner& planner() const { return *planner_; }
   const spn::Runtime& main_runtime() const;
   spn::InstanceId main_mission() const;

@@ -73,7 +73,7 @@ struct MissionSpec {
   std::vector<int> locations;           // indices into world.locations the operator enters
   double speed_mps = 0.0;               // 0: the model's cruise speed
   double arrival_radius_m = 3.0;        // a location counts as visited within this distance
-  double path_clearance_m = 4.0;        // paths keep this far from shores and islands
+  double path_clearance_m = 12.0;       // paths keep this far from shores and islands
   double assembly_spacing_m = 12.0;     // distance between the boats' safe points
   std::string assembly_point;           // world assembly point ("" = the first)
   // AllocationRequest: the auction's bids and order (default: the thesis' cost-increase auction

@@ -37,15 +37,16 @@ constexpr double kHoldMaxVector_rad =
     0.15;                                   // servo limit: a hard-over fan shoves the hull sideways
 constexpr double kHoldIdleAngle_rad = 1.9;  // wanted motion this far off upstream: let it drift
 constexpr double kReleaseHeading_rad = 0.15;  // release only with the bow this close to upstream
-constexpr double kHoldTurnFirst_rad = 0.5;    // bow this far off: turn with the full servo range
+constexpr double kHoldTurnFirst_rad = 0.8;    // bow this far off upstream: drift, do not turn
 
 double sgn(double v) {
   return v < 0.0 ? -1.0 : 1.0;
 }
 
-// Speed for coming to a point: eased in with the distance so it is not overshot, and low while the
-// point is well off the course, so a point inside the turning circle is turned towards instead of
-// orbited. (An air-boat skids: what counts is the direction it moves in over the ground.)
+// Speed for coming to a final point: eased in with the distance so it is not overshot, and low
+// while the point is well off the course, so a point inside the turning circle is turned towards
+// instead of orbited. (An air-boat skids: what counts is the direction it moves in over the
+// ground.)
 double arrival_speed(const physics::BoatKinematics& k, const Vec2& point, double speed_mps) {
   const Vec2 to_point = point - k.position_m.head<2>();
   double cap = std::max(kArriveMinSpeed_mps, kArriveGain_ps * to_point.norm());
@@ -328,12 +329,12 @@ physics::ActuatorCommand BoatController::hold(const physics::BoatKinematics& k, 
   // is abeam would just carry the boat past it.
   const Vec2 bow(std::cos(heading_d), std::sin(heading_d));
   const double speed = std::clamp(v_water.dot(bow), 0.0, std::min(1.0, speed_mps_));
-  // Gentle vectoring while holding: a hard-over fan pushes the hull sideways as it turns it. With
-  // the bow far from upstream (engaged while pointing downstream) the gentle servo would only
-  // drive the boat round a wide loop: turn with the full servo range first.
-  const bool turning = std::abs(wrap_angle(heading_d - k.yaw_rad)) > kHoldTurnFirst_rad;
-  return actuate(k, heading_d, speed, dt_s,
-                 turning ? std::numeric_limits<double>::infinity() : kHoldMaxVector_rad);
+  // With the bow far from upstream, turning it round here would drive the hull round a loop
+  // wider than the radius: let the boat drift instead; beyond the radius it comes back along a
+  // line, against the drift, and so arrives with its bow upstream.
+  if (std::abs(wrap_angle(heading_d - k.yaw_rad)) > kHoldTurnFirst_rad) return {};
+  // Gentle vectoring while holding: a hard-over fan pushes the hull sideways as it turns it.
+  return actuate(k, heading_d, speed, dt_s, kHoldMaxVector_rad);
 }
 
 void BoatController::append_state(std::vector<double>& out) const {

@@ -22,48 +22,61 @@ TEST(MissionAlarm, BoatsAssembleWaitResumeAndVisitEveryLocationOnce) {
   ASSERT_EQ(mission.simulated_operator().alarms().size(), 1u);
   const AlarmWindow alarm = mission.simulated_operator().alarms()[0];
 
-  std::vector<Vec2> before_all_clear;
+  const Vec2 gather = sim.scenario().world.assembly_points.front().position_m;
+  const MissionSpec& spec = *run.scenario().mission;
+  const auto points =
+      planning::assembly_points(gather, boats, spec.assembly_spacing_m, mission.planner());
+  // Per boat: its safe point (where its assembly path ends), how close it came to it during the
+  // alarm, and where it was when the all-clear came.
+  std::vector<Vec2> safe(static_cast<std::size_t>(boats));
+  std::vector<double> closest(static_cast<std::size_t>(boats), 1e9);
+  std::vector<double> at_all_clear;
   std::vector<sim::ControlMode> modes;
   std::vector<int> visits_at_all_clear;
   while (!run.finished()) {
     run.step();
-    if (before_all_clear.empty() && sim.time_s() >= alarm.end_s - 0.5) {
+    const double t = sim.time_s();
+    if (t > alarm.start_s + 1.0 && t < alarm.end_s) {
       for (int b = 0; b < boats; ++b) {
-        before_all_clear.push_back(sim.kinematics(b).position_m.head<2>());
+        const auto i = static_cast<std::size_t>(b);
+        safe[i] = mission.proxy(b).last_path_end().value();
+        const double d = (sim.kinematics(b).position_m.head<2>() - safe[i]).norm();
+        closest[i] = std::min(closest[i], d);
+      }
+    }
+    if (at_all_clear.empty() && t >= alarm.end_s - 0.5) {
+      for (int b = 0; b < boats; ++b) {
+        const Vec2 p = sim.kinematics(b).position_m.head<2>();
+        at_all_clear.push_back((p - safe[static_cast<std::size_t>(b)]).norm());
         modes.push_back(sim.controller(b).mode());
         visits_at_all_clear.push_back(static_cast<int>(mission.visits_by_boat()[b].size()));
       }
     }
   }
   ASSERT_TRUE(mission.plan_completed()) << "ended at " << sim.time_s() << " s";
-  ASSERT_EQ(before_all_clear.size(), static_cast<std::size_t>(boats));
+  ASSERT_EQ(at_all_clear.size(), static_cast<std::size_t>(boats));
 
   // The operator triggered the interrupt when the alarm began and ended it when it was over.
   EXPECT_NEAR(rec.first_time("operator_action", "trigger_interrupt:manned_boat"), alarm.start_s,
               0.06);
   EXPECT_NEAR(rec.first_time("operator_action", "end_interrupt:manned_boat"), alarm.end_s, 0.06);
 
-  // Each boat waits at a distinct safe point around the assembly point, holding station there.
-  const Vec2 gather = sim.scenario().world.assembly_points.front().position_m;
-  const auto points = planning::assembly_points(
-      gather, boats, run.scenario().mission->assembly_spacing_m, mission.planner());
+  // Each boat was sent to its own safe point around the assembly point, reached it (within the
+  // arrival radius) and was still holding station near it when the all-clear came: within the
+  // assemble plan's 5 m hold radius plus what the hull drifts on while it turns back in the
+  // lake's gusty wind (measured: up to 1.9 m beyond the radius).
   std::set<int> used;
   for (int b = 0; b < boats; ++b) {
-    int nearest = -1;
-    double best = 1e9;
-    for (std::size_t i = 0; i < points.size(); ++i) {
-      const double d = (points[i] - before_all_clear[static_cast<std::size_t>(b)]).norm();
-      if (d < best) {
-        best = d;
-        nearest = static_cast<int>(i);
-      }
+    const auto i = static_cast<std::size_t>(b);
+    int index = -1;
+    for (std::size_t k = 0; k < points.size(); ++k) {
+      if ((points[k] - safe[i]).norm() < 1e-6) index = static_cast<int>(k);
     }
-    // Held within the plan's 5 m radius, plus up to 2 m while a correcting turn (about 6 m across
-    // for this hull) swings it out in the lake's gusty wind.
-    EXPECT_LT(best, 7.0) << sim.boat_name(b) << " is not at a safe point";
-    EXPECT_TRUE(used.insert(nearest).second) << sim.boat_name(b) << " shares a safe point";
-    EXPECT_EQ(modes[static_cast<std::size_t>(b)], sim::ControlMode::kStationKeep)
-        << sim.boat_name(b);
+    EXPECT_GE(index, 0) << sim.boat_name(b) << " was not sent to a safe point";
+    EXPECT_TRUE(used.insert(index).second) << sim.boat_name(b) << " shares a safe point";
+    EXPECT_LT(closest[i], spec.arrival_radius_m + 0.5) << sim.boat_name(b) << " never got there";
+    EXPECT_LT(at_all_clear[i], 5.0 + 2.5) << sim.boat_name(b);
+    EXPECT_EQ(modes[i], sim::ControlMode::kStationKeep) << sim.boat_name(b);
   }
 
   // Every location exactly once; each boat visited exactly what it was allocated.

@@ -2,6 +2,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <filesystem>
+
 #include "tests/spn/spn_test_util.h"
 
 namespace flotilla::spn {
@@ -325,8 +328,15 @@ TEST(Validation, WarningBatteryCriticalHandling) {
 }
 
 TEST(Validation, RepositoryPlansAreClean) {
-  for (const char* file :
-       {"clv_standard.yaml", "clv_interrupts.yaml", "assemble.yaml", "recharge.yaml"}) {
+  // Every plan in plans/ loads with no error and no warning (issue 4: "all must validate clean").
+  std::vector<std::string> files;
+  for (const auto& e : std::filesystem::directory_iterator(std::string(FLOTILLA_SOURCE_DIR) +
+                                                           "/plans")) {
+    if (e.path().extension() == ".yaml") files.push_back(e.path().filename().string());
+  }
+  std::sort(files.begin(), files.end());
+  EXPECT_GE(files.size(), 10u);
+  for (const std::string& file : files) {
     DiagnosticSink sink;
     auto lib =
         load_plan(std::string(FLOTILLA_SOURCE_DIR) + "/plans/" + file, testing::catalogue(), sink);
