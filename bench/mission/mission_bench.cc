@@ -23,11 +23,11 @@ void run_scenario(benchmark::State& state, const std::string& path, RunOverrides
     sim_s += run.simulation().time_s();
     completed += run.mission()->plan_completed() ? 1 : 0;
   }
-  state.counters["sim_s_per_run"] = benchmark::Counter(sim_s / static_cast<double>(state.iterations()));
+  state.counters["sim_s_per_run"] =
+      benchmark::Counter(sim_s / static_cast<double>(state.iterations()));
   state.counters["completed"] =
       benchmark::Counter(static_cast<double>(completed) / static_cast<double>(state.iterations()));
-  state.counters["real_time_factor"] =
-      benchmark::Counter(sim_s, benchmark::Counter::kIsRate);
+  state.counters["real_time_factor"] = benchmark::Counter(sim_s, benchmark::Counter::kIsRate);
 }
 
 // The default scenario of `flotilla run` (3 boats, 20 locations, full fidelity at 240 Hz).

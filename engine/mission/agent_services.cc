@@ -72,9 +72,8 @@ spn::ProxyPaths AgentServices::assemble(const std::vector<std::pair<spn::ProxyId
   const std::vector<int> which = planning::assign_points(boats, points, distance);
   spn::ProxyPaths out;
   for (std::size_t i = 0; i < positions.size(); ++i) {
-    const Vec2 target = i < which.size() && which[i] >= 0
-                            ? points[static_cast<std::size_t>(which[i])]
-                            : center;
+    const Vec2 target =
+        i < which.size() && which[i] >= 0 ? points[static_cast<std::size_t>(which[i])] : center;
     out[positions[i].first] = path_to(positions[i].second, target);
   }
   return out;

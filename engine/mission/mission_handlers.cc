@@ -29,8 +29,8 @@ std::vector<std::pair<spn::ProxyId, Vec2>> MissionRun::token_positions(
     if (t.kind != spn::TokenKind::kProxy) continue;
     const int boat = boat_of(run, t.proxy);
     if (boat < 0) continue;
-    const bool seen = std::any_of(out.begin(), out.end(),
-                                  [&](const auto& e) { return e.first == t.proxy; });
+    const bool seen =
+        std::any_of(out.begin(), out.end(), [&](const auto& e) { return e.first == t.proxy; });
     if (!seen) out.emplace_back(t.proxy, boat_position(boat));
   }
   return out;
@@ -72,9 +72,9 @@ void MissionRun::register_handlers(int run) {
         }());
         return;
       }
-      reply_arrival(proxies_[static_cast<std::size_t>(boat)].execute_path(sim_, order_from(run, ev),
-                                                                          path),
-                    boat);
+      reply_arrival(
+          proxies_[static_cast<std::size_t>(boat)].execute_path(sim_, order_from(run, ev), path),
+          boat);
     });
   });
   rt.on_output("ProxyGotoPoint", [this, run, for_each_boat](const spn::OutputEvent& ev) {
@@ -96,8 +96,8 @@ void MissionRun::register_handlers(int run) {
     for_each_boat(ev, [&](spn::ProxyId /*proxy*/, int boat) {
       // No point: hold where the boat's last path ended (its own point), else where it is.
       const BoatProxy& proxy = proxies_[static_cast<std::size_t>(boat)];
-      const Vec2 target = point ? to_vec2(point->as_point())
-                                : proxy.last_path_end().value_or(boat_position(boat));
+      const Vec2 target =
+          point ? to_vec2(point->as_point()) : proxy.last_path_end().value_or(boat_position(boat));
       std::optional<double> r;
       if (radius && radius->as_double() > 0.0) r = radius->as_double();
       proxies_[static_cast<std::size_t>(boat)].station_keep(sim_, order_from(run, ev), target, r);
@@ -144,13 +144,14 @@ void MissionRun::register_handlers(int run) {
     spn::InputEvent r;
     r.class_name = "AssembleLocationResponse";
     r.cause = ev.id;
-    r.fields["paths"] = spn::Value::proxy_paths(services_->assemble(token_positions(run, ev), c, s));
+    r.fields["paths"] =
+        spn::Value::proxy_paths(services_->assemble(token_positions(run, ev), c, s));
     post(run, std::move(r));
   });
 
   // --- The operator: dialogs and interrupt offers (it acts on them in update()).
-  for (const char* cls :
-       {"OperatorSelectBoatList", "OperatorCreateLocations", "ProxyInterrupt", "GeneralInterrupt"}) {
+  for (const char* cls : {"OperatorSelectBoatList", "OperatorCreateLocations", "ProxyInterrupt",
+                          "GeneralInterrupt"}) {
     rt.on_output(cls, [this, run](const spn::OutputEvent& ev) { operator_->on_offer(run, ev); });
   }
 

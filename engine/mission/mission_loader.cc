@@ -135,8 +135,10 @@ void read_locations(const LayeredValue& v, world::ScenarioSpec& s, DiagnosticSin
     if (word && *word == "all") {
       all();
     } else if (word) {
-      sink.error(top.where(), "mission.locations must be 'all', a list of location names or "
-                              "{random: N}, got '" + *word + "'");
+      sink.error(top.where(),
+                 "mission.locations must be 'all', a list of location names or "
+                 "{random: N}, got '" +
+                     *word + "'");
     }
     return;
   }
@@ -180,8 +182,9 @@ void read_locations(const LayeredValue& v, world::ScenarioSpec& s, DiagnosticSin
       areas.push_back(a.name);
     }
     if (!region) {
-      sink.error(rm.get("area").where(), "mission.locations.area: unknown area '" + region_name +
-                                             "'", hint_for(region_name, areas));
+      sink.error(rm.get("area").where(),
+                 "mission.locations.area: unknown area '" + region_name + "'",
+                 hint_for(region_name, areas));
       return;
     }
   }
@@ -242,7 +245,8 @@ void read_operator(const LayeredValue& v, DiagnosticSink& sink, OperatorSpec& op
   if (!m.ok()) return;
   op.reaction_delay_s = world::read_bounded(m, "reaction_delay_s", Bound::kNonNegative, 0.0);
   auto clicks = [&](const char* key, int fallback) {
-    const double c = world::read_bounded(m, key, Bound::kNonNegative, static_cast<double>(fallback));
+    const double c =
+        world::read_bounded(m, key, Bound::kNonNegative, static_cast<double>(fallback));
     return static_cast<int>(c);
   };
   op.clicks_per_point = clicks("clicks_per_point", 1);
@@ -267,8 +271,9 @@ void read_incidents(const LayeredValue& v, const world::ScenarioSpec& s, Diagnos
       if (LayeredValue win = am.get("window_s"); win.defined()) {
         if (auto w = win.top().as_vector(sink, "mission.incidents.general_alarm.window_s", 2)) {
           if (!((*w)[0] >= 0.0 && (*w)[1] > (*w)[0])) {
-            sink.error(win.where(), "mission.incidents.general_alarm.window_s must be [start, end] "
-                                    "with 0 <= start < end");
+            sink.error(win.where(),
+                       "mission.incidents.general_alarm.window_s must be [start, end] "
+                       "with 0 <= start < end");
           } else {
             g.window_start_s = (*w)[0];
             g.window_end_s = (*w)[1];
@@ -355,8 +360,8 @@ void read_station(const LayeredValue& v, const world::WorldSpec& w, DiagnosticSi
   st.point_m = *p;
   auto check_water = [&](const Vec2& q) {
     if (!contains(w.water, q)) {
-      sink.error(m.where(), "mission.station: point " + world::format_point(q) +
-                                " is not on the water");
+      sink.error(m.where(),
+                 "mission.station: point " + world::format_point(q) + " is not on the water");
     }
   };
   check_water(st.point_m);
@@ -375,8 +380,9 @@ MissionSpec read_mission(const LayeredValue& v, world::ScenarioSpec& s, Diagnost
       ms.plan_path = resolve_relative(plan.top().path(), *rel);
       if (!file_exists(ms.plan_path)) {
         sink.error(plan.where(), "mission.plan: plan file '" + *rel + "' not found",
-                   "resolved to '" + ms.plan_path + "'; paths are relative to the file that "
-                   "names them");
+                   "resolved to '" + ms.plan_path +
+                       "'; paths are relative to the file that "
+                       "names them");
         ms.plan_path.clear();
       }
     }
@@ -385,9 +391,9 @@ MissionSpec read_mission(const LayeredValue& v, world::ScenarioSpec& s, Diagnost
   if (auto e = parse_execution(exec)) {
     ms.execution = *e;
   } else {
-    sink.error(m.get("execution").where(), "mission.execution: unknown execution model '" + exec +
-                                               "'",
-               hint_for(exec, {"interrupt", "standard", "interrupt_reassign", "standard_reassign"}));
+    sink.error(
+        m.get("execution").where(), "mission.execution: unknown execution model '" + exec + "'",
+        hint_for(exec, {"interrupt", "standard", "interrupt_reassign", "standard_reassign"}));
   }
   const std::string base = ms.plan_path.empty() ? s.source_path : ms.plan_path;
   if (is_standard(ms.execution) && !ms.plan_path.empty()) {
@@ -442,10 +448,14 @@ std::shared_ptr<const spn::PlanLibrary> load_plan_into(const std::string& path,
 
 const char* to_string(ExecutionModel m) {
   switch (m) {
-    case ExecutionModel::kInterrupt: return "interrupt";
-    case ExecutionModel::kStandard: return "standard";
-    case ExecutionModel::kInterruptReassign: return "interrupt_reassign";
-    case ExecutionModel::kStandardReassign: return "standard_reassign";
+    case ExecutionModel::kInterrupt:
+      return "interrupt";
+    case ExecutionModel::kStandard:
+      return "standard";
+    case ExecutionModel::kInterruptReassign:
+      return "interrupt_reassign";
+    case ExecutionModel::kStandardReassign:
+      return "standard_reassign";
   }
   return "?";
 }

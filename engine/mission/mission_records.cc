@@ -56,7 +56,10 @@ void MissionRun::record_boat_states() {
     } else if (mode == sim::ControlMode::kStationKeep) {
       state = assemble ? "waiting" : recharge ? "recharging" : "holding";
     } else if (mode == sim::ControlMode::kPath || mode == sim::ControlMode::kGoto) {
-      state = assemble ? "assembling" : recharge ? "recharging" : traverse ? "traversing" : "visiting";
+      state = assemble   ? "assembling"
+              : recharge ? "recharging"
+              : traverse ? "traversing"
+                         : "visiting";
     } else if (o.kind == OrderKind::kStopped || assemble || recharge || traverse) {
       state = "waiting";
     }

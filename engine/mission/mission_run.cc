@@ -23,9 +23,12 @@ spn::InputEvent reply(const char* cls, spn::OutputId cause, spn::ProxyId proxy) 
 
 const char* to_string(ResolutionPlan p) {
   switch (p) {
-    case ResolutionPlan::kAssemble: return "assemble";
-    case ResolutionPlan::kRecharge: return "recharge";
-    case ResolutionPlan::kTraverse: return "traverse";
+    case ResolutionPlan::kAssemble:
+      return "assemble";
+    case ResolutionPlan::kRecharge:
+      return "recharge";
+    case ResolutionPlan::kTraverse:
+      return "traverse";
   }
   return "?";
 }
@@ -105,15 +108,16 @@ void MissionRun::set_globals(PlanRun& run) {
       // A plan declaring the global with another type keeps its own initial value.
     }
   };
-  Vec2 safe = world.assembly_points.empty() ? Vec2(0.0, 0.0)
-                                            : world.assembly_points.front().position_m;
+  Vec2 safe =
+      world.assembly_points.empty() ? Vec2(0.0, 0.0) : world.assembly_points.front().position_m;
   for (const world::NamedPoint& p : world.assembly_points) {
     if (p.name == spec_.assembly_point) safe = p.position_m;
   }
   set("safe_point", spn::Value::point(to_point(safe)));
   set("assembly_spacing_m", spn::Value::real(spec_.assembly_spacing_m));
   if (!world.recharge_stations.empty()) {
-    set("recharge_station", spn::Value::point(to_point(world.recharge_stations.front().position_m)));
+    set("recharge_station",
+        spn::Value::point(to_point(world.recharge_stations.front().position_m)));
   }
   set("battery_swap_s", spn::Value::real(spec_.pullout.swap_time_s));
   if (spec_.station) {
@@ -256,7 +260,8 @@ void MissionRun::observe_positions() {
       } else {
         inside_[i].erase(area.name);
       }
-      observe(b, in ? "ProxyEnteredArea" : "ProxyLeftArea", {{"area", spn::Value::string(area.name)}});
+      observe(b, in ? "ProxyEnteredArea" : "ProxyLeftArea",
+              {{"area", spn::Value::string(area.name)}});
       if (spec_.dangerous_area && spec_.dangerous_area->area == area.name) {
         operator_->on_area(b, in);
       }
@@ -431,9 +436,15 @@ void MissionRun::restart_main() {
 int MissionRun::start_resolution(ResolutionPlan plan, const std::vector<int>& boats) {
   std::shared_ptr<const spn::PlanLibrary> library;
   switch (plan) {
-    case ResolutionPlan::kAssemble: library = scenario_.assemble_plan; break;
-    case ResolutionPlan::kRecharge: library = scenario_.recharge_plan; break;
-    case ResolutionPlan::kTraverse: library = scenario_.traverse_plan; break;
+    case ResolutionPlan::kAssemble:
+      library = scenario_.assemble_plan;
+      break;
+    case ResolutionPlan::kRecharge:
+      library = scenario_.recharge_plan;
+      break;
+    case ResolutionPlan::kTraverse:
+      library = scenario_.traverse_plan;
+      break;
   }
   const int run = make_run(to_string(plan), library, boats);
   PlanRun& r = *runs_.back();

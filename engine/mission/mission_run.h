@@ -135,9 +135,9 @@ class MissionRun : public sim::ControlHook, public sim::StepObserver, public Mis
   std::unique_ptr<LocationIndex> locations_;
   std::unique_ptr<AgentServices> services_;
   std::unique_ptr<SimulatedOperator> operator_;
-  std::vector<BoatProxy> proxies_;        // by boat
+  std::vector<BoatProxy> proxies_;  // by boat
   std::vector<std::unique_ptr<PlanRun>> runs_;
-  std::vector<int> joined_;               // boats, in join order
+  std::vector<int> joined_;  // boats, in join order
   std::size_t next_join_ = 0;
   std::vector<sim::SimEvent> pending_events_;
   std::vector<PendingSwap> swaps_;
@@ -145,9 +145,9 @@ class MissionRun : public sim::ControlHook, public sim::StepObserver, public Mis
   std::vector<std::vector<int>> visits_by_boat_;  // by boat
   std::vector<double> idle_s_;
   std::vector<int> recharges_;
-  std::vector<std::set<std::string>> inside_;     // by boat: watched areas it is in
-  std::vector<char> out_of_range_;                // by boat: beyond the base station's radio
-  std::vector<std::string> boat_state_;           // last recorded mission state, by boat
+  std::vector<std::set<std::string>> inside_;  // by boat: watched areas it is in
+  std::vector<char> out_of_range_;             // by boat: beyond the base station's radio
+  std::vector<std::string> boat_state_;        // last recorded mission state, by boat
   std::vector<std::pair<std::string, int>> last_marking_;
   bool announced_ = false;  // the `locations` record was written
   std::optional<double> completed_at_s_;

@@ -15,10 +15,10 @@ namespace flotilla::mission {
 
 // How the operator responds to incidents (thesis 5.4.1, Table 5.4).
 enum class ExecutionModel {
-  kInterrupt,             // the plan has interrupts; the operator triggers them
-  kStandard,              // abort, run the resolving plan, start the plan again
-  kInterruptReassign,     // interrupts; a recharging boat's locations go to the others
-  kStandardReassign,      // abort and restart with the others, and again when it returns
+  kInterrupt,          // the plan has interrupts; the operator triggers them
+  kStandard,           // abort, run the resolving plan, start the plan again
+  kInterruptReassign,  // interrupts; a recharging boat's locations go to the others
+  kStandardReassign,   // abort and restart with the others, and again when it returns
 };
 const char* to_string(ExecutionModel m);
 bool is_standard(ExecutionModel m);
@@ -43,25 +43,25 @@ struct GeneralAlarmSpec {
   double duration_s = 60.0;      // each alarm's length (e.g. a manned boat crossing)
   double window_start_s = 30.0;  // alarms start at seeded uniform times in this window
   double window_end_s = 300.0;
-  double gap_s = 10.0;           // at least this between the end of one alarm and the next
+  double gap_s = 10.0;  // at least this between the end of one alarm and the next
 };
 
 struct PulloutSpec {
   bool enabled = false;
-  double swap_time_s = 20.0;     // battery swap at the recharge station (thesis: 10 or 20 s)
-  std::string station;           // recharge station name ("" = the nearest to the boat)
+  double swap_time_s = 20.0;  // battery swap at the recharge station (thesis: 10 or 20 s)
+  std::string station;        // recharge station name ("" = the nearest to the boat)
 };
 
 struct DangerousAreaSpec {
-  std::string area;              // a world area (kind dangerous)
-  int boats_inside = 2;          // the operator steps in when this many boats are inside at once
+  std::string area;      // a world area (kind dangerous)
+  int boats_inside = 2;  // the operator steps in when this many boats are inside at once
 };
 
 struct StationSpec {
-  Vec2 point_m{0.0, 0.0};        // where the boats hold station
+  Vec2 point_m{0.0, 0.0};  // where the boats hold station
   double radius_m = 5.0;
-  std::optional<Vec2> move_to_m; // general interrupt: the operator moves the station point here
-  double move_at_s = 0.0;        // at this time
+  std::optional<Vec2> move_to_m;  // general interrupt: the operator moves the station point here
+  double move_at_s = 0.0;         // at this time
 };
 
 struct MissionSpec {
@@ -69,18 +69,18 @@ struct MissionSpec {
   // Plans the operator runs in the standard execution models (default: beside the root plan).
   std::string assemble_plan_path, recharge_plan_path, traverse_plan_path;
   ExecutionModel execution = ExecutionModel::kInterrupt;
-  std::vector<JoinSpec> joins;          // in join order (default: every boat at t = 0)
-  std::vector<int> locations;           // indices into world.locations the operator enters
-  double speed_mps = 0.0;               // 0: the model's cruise speed
-  double arrival_radius_m = 3.0;        // a location counts as visited within this distance
-  double path_clearance_m = 12.0;       // paths keep this far from shores and islands
-  double assembly_spacing_m = 12.0;     // distance between the boats' safe points
-  std::string assembly_point;           // world assembly point ("" = the first)
+  std::vector<JoinSpec> joins;       // in join order (default: every boat at t = 0)
+  std::vector<int> locations;        // indices into world.locations the operator enters
+  double speed_mps = 0.0;            // 0: the model's cruise speed
+  double arrival_radius_m = 3.0;     // a location counts as visited within this distance
+  double path_clearance_m = 12.0;    // paths keep this far from shores and islands
+  double assembly_spacing_m = 12.0;  // distance between the boats' safe points
+  std::string assembly_point;        // world assembly point ("" = the first)
   // AllocationRequest: the auction's bids and order (default: the thesis' cost-increase auction
   // over the locations in the order given).
   planning::AuctionBid allocation_bid = planning::AuctionBid::kCostIncrease;
   planning::AuctionOrder allocation_order = planning::AuctionOrder::kInputOrder;
-  bool end_when_complete = true;        // stop the run once the plan has completed
+  bool end_when_complete = true;  // stop the run once the plan has completed
   OperatorSpec op;
   GeneralAlarmSpec alarms;
   PulloutSpec pullout;

@@ -2,7 +2,6 @@
 #include "engine/mission/mission_summary.h"
 
 #include <cstdio>
-
 #include <nlohmann/json.hpp>
 
 namespace flotilla::mission {

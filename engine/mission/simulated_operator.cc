@@ -208,7 +208,8 @@ bool SimulatedOperator::handle_alarms() {
           act("abort_plan", button);
         }
         a.assemble_run = control_.start_resolution(ResolutionPlan::kAssemble, boats);
-        act("start_plan:assemble", button);
+        act("start_plan:assemble",
+            button + static_cast<int>(boats.size()) * spec_.op.clicks_per_boat);
         a.triggered = true;
         acted = true;
       }
@@ -247,15 +248,16 @@ bool SimulatedOperator::handle_pullouts() {
           std::find(executing.begin(), executing.end(), p.boat) == executing.end()) {
         continue;  // the boat is busy elsewhere in the plan: wait until it is back
       }
-      control_.set_global(0, "recharge_station",
-                          spn::Value::point(spn::Point{control_.nearest_recharge_station(p.boat).x(),
-                                                       control_.nearest_recharge_station(p.boat).y()}));
+      control_.set_global(
+          0, "recharge_station",
+          spn::Value::point(spn::Point{control_.nearest_recharge_station(p.boat).x(),
+                                       control_.nearest_recharge_station(p.boat).y()}));
       spn::InputEvent ev = named("ProxyInterruptReceived", kRechargeInterrupt);
       ev.cause = offer->second;
       ev.relevant_proxies = {control_.proxy_of(0, p.boat)};
       control_.post(0, std::move(ev));
-      act(std::string("trigger_interrupt:") + kRechargeInterrupt,
-          button + spec_.op.clicks_per_boat, p.boat);
+      act(std::string("trigger_interrupt:") + kRechargeInterrupt, button + spec_.op.clicks_per_boat,
+          p.boat);
     } else {
       if (control_.run_active(0)) {
         control_.abort_run(0);
@@ -286,7 +288,7 @@ bool SimulatedOperator::handle_danger() {
     control_.abort_run(0);
     act("abort_plan", button);
     traverse_run_ = control_.start_resolution(ResolutionPlan::kTraverse, boats);
-    act("start_plan:traverse", button);
+    act("start_plan:traverse", button + static_cast<int>(boats.size()) * spec_.op.clicks_per_boat);
     danger_active_ = true;
     incident("incident_begin", "dangerous_area", -1, ++danger_count_);
     return true;

@@ -93,12 +93,12 @@ class SimulatedOperator {
   std::vector<Offer> offers_;
   std::map<std::pair<int, std::string>, spn::OutputId> proxy_offers_;  // (run, name) -> cause
   std::vector<Pullout> pullouts_;
-  std::set<int> away_;         // boats out of the team (standard models: recharging)
-  std::set<int> inside_;       // boats inside the dangerous area
-  std::set<int> traversing_;   // boats sent to the traverse sub-mission (interrupt models)
+  std::set<int> away_;        // boats out of the team (standard models: recharging)
+  std::set<int> inside_;      // boats inside the dangerous area
+  std::set<int> traversing_;  // boats sent to the traverse sub-mission (interrupt models)
   bool danger_active_ = false;
   int danger_count_ = 0;
-  int traverse_run_ = -1;      // standard models
+  int traverse_run_ = -1;  // standard models
   bool started_ = false;
   bool station_moved_ = false;
   int clicks_ = 0;

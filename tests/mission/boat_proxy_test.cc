@@ -1,9 +1,10 @@
 // The boat proxy on a simulated boat: a path stopped half-way resumes at its first unreached
 // waypoint (through a connecting leg), an order given again is not restarted from the beginning,
 // waypoints that are locations count as visits, and a finished path answers at once.
+#include "engine/mission/boat_proxy.h"
+
 #include <gtest/gtest.h>
 
-#include "engine/mission/boat_proxy.h"
 #include "tests/sim/sim_fixtures.h"
 
 namespace flotilla::mission {
@@ -86,8 +87,8 @@ TEST(BoatProxy, StoppedPathResumesAtTheFirstUnreachedWaypoint) {
   EXPECT_EQ(reply->cause, 10u);
 
   // Given once more, the finished path answers at once and the boat stays put.
-  const auto done = f.proxy.execute_path(f.sim, Order{OrderKind::kPath, 0, 11, "clv", "execute"},
-                                         path);
+  const auto done =
+      f.proxy.execute_path(f.sim, Order{OrderKind::kPath, 0, 11, "clv", "execute"}, path);
   ASSERT_TRUE(done.has_value());
   EXPECT_EQ(done->cause, 11u);
 }

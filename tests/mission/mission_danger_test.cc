@@ -67,8 +67,8 @@ TEST(MissionDanger, OneBoatAtATimeMovesInsideAndThePlanWaitsForAll) {
   ASSERT_TRUE(mission.plan_completed()) << "ended at " << sim.time_s() << " s";
 
   EXPECT_EQ(watch.entered.size(), 3u) << "all three boats should cross the reed bed";
-  EXPECT_LE(watch.max_moving, 1) << watch.max_moving << " boats moving inside at "
-                                 << watch.at_s << " s";
+  EXPECT_LE(watch.max_moving, 1) << watch.max_moving << " boats moving inside at " << watch.at_s
+                                 << " s";
   EXPECT_GE(rec.first_time("incident_begin", "dangerous_area"), 0.0);
   EXPECT_GE(rec.first_time("operator_action", "trigger_interrupt:dangerous_area"), 0.0);
 

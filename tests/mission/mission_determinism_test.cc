@@ -1,6 +1,5 @@
 // Issue 4, test 6: the same scenario and seed give the same summary and a byte-identical trace.
 #include <gtest/gtest.h>
-
 #include <unistd.h>
 
 #include <filesystem>

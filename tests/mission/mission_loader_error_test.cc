@@ -1,7 +1,6 @@
 // Errors of a scenario's `mission:` section: each reported as `path:line:col: error: ...` with a
 // non-zero exit in the CLI, never a crash. One test per message.
 #include <gtest/gtest.h>
-
 #include <unistd.h>
 
 #include <filesystem>
@@ -37,9 +36,12 @@ class MissionLoaderError : public ::testing::Test {
         "  recharge_stations: [{name: dock, position: [10, 10]}]\n"
         "  areas: [{name: reeds, kind: dangerous, polygon: [[50, 50], [80, 50], [80, 80]]}]\n"
         "  locations: [[30, 30], [150, 150]]\n"
-        "boats: [{name: a, model: " + kRoot + "/models/airboat/airboat.urdf, position: [20, 20]}]\n"
+        "boats: [{name: a, model: " +
+        kRoot +
+        "/models/airboat/airboat.urdf, position: [20, 20]}]\n"
         "sim: {fidelity: planar}\n"
-        "mission:\n" + mission;
+        "mission:\n" +
+        mission;
     std::ofstream(path_) << text;
     try {
       load_mission_scenario(path_);
@@ -90,7 +92,9 @@ TEST_F(MissionLoaderError, UnknownLocationName) {
 TEST_F(MissionLoaderError, TooManyRandomLocations) {
   const std::string e = errors(plan() + "  locations: {random: 500, min_spacing_m: 40}\n");
   EXPECT_NE(e.find(at(12, 23) + "mission.locations: location generator: cannot place 500 "
-                                  "locations at least 40 m apart"), std::string::npos) << e;
+                                "locations at least 40 m apart"),
+            std::string::npos)
+      << e;
 }
 
 TEST_F(MissionLoaderError, UnknownJoiningBoat) {
@@ -109,14 +113,12 @@ TEST_F(MissionLoaderError, UnknownDangerousArea) {
 TEST_F(MissionLoaderError, DangerousAreaNeedsTwoBoats) {
   const std::string e =
       errors(plan() + "  incidents:\n    dangerous_area: {area: reeds, boats_inside: 1}\n");
-  EXPECT_NE(e.find("mission.incidents.dangerous_area.boats_inside must be >= 2"),
-            std::string::npos)
+  EXPECT_NE(e.find("mission.incidents.dangerous_area.boats_inside must be >= 2"), std::string::npos)
       << e;
 }
 
 TEST_F(MissionLoaderError, UnknownRechargeStation) {
-  const std::string e =
-      errors(plan() + "  incidents:\n    battery_pullout: {station: pier}\n");
+  const std::string e = errors(plan() + "  incidents:\n    battery_pullout: {station: pier}\n");
   EXPECT_NE(e.find("mission.incidents.battery_pullout: unknown recharge station 'pier'"),
             std::string::npos)
       << e;
