@@ -275,6 +275,33 @@ void MissionRun::observe_positions() {
   }
 }
 
+void MissionRun::announce_conditions(int run) {
+  // A mission that starts hears what already holds: boats beyond the radio range or inside areas.
+  const world::WorldSpec& world = sim_.scenario().world;
+  for (int b : joined_) {
+    const auto i = static_cast<std::size_t>(b);
+    if (proxy_of(run, b) < 0) continue;
+    std::map<std::string, spn::Value> fields;
+    auto post_one = [&](const char* cls, std::map<std::string, spn::Value> f) {
+      spn::InputEvent ev;
+      ev.class_name = cls;
+      ev.plan_instance = runs_[static_cast<std::size_t>(run)]->mission;
+      ev.relevant_proxies = {proxy_of(run, b)};
+      ev.fields = std::move(f);
+      runs_[static_cast<std::size_t>(run)]->runtime->post(std::move(ev));
+    };
+    for (const world::NamedArea& area : world.areas) {
+      if (inside_[i].contains(area.name)) {
+        post_one("ProxyEnteredArea", {{"area", spn::Value::string(area.name)}});
+      }
+    }
+    if (out_of_range_[i] && world.base_station) {
+      const double d = (boat_position(b) - world.base_station->position_m).norm();
+      post_one("SignalLow", {{"distance_m", spn::Value::real(d)}});
+    }
+  }
+}
+
 void MissionRun::run_recharges() {
   const double now = sim_.time_s();
   std::vector<PendingSwap> left;
@@ -426,6 +453,7 @@ void MissionRun::restart_main() {
   r.mission = r.runtime->start();
   r.finished = false;
   ++plan_starts_;
+  announce_conditions(0);
   sim::TraceMissionEvent e;
   e.kind = "plan_status";
   e.detail = r.runtime->library().root().name;
@@ -449,6 +477,7 @@ int MissionRun::start_resolution(ResolutionPlan plan, const std::vector<int>& bo
   const int run = make_run(to_string(plan), library, boats);
   PlanRun& r = *runs_.back();
   r.mission = r.runtime->start();
+  announce_conditions(run);
   sim::TraceMissionEvent e;
   e.kind = "plan_status";
   e.detail = r.runtime->library().root().name;

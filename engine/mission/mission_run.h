@@ -113,6 +113,7 @@ class MissionRun : public sim::ControlHook, public sim::StepObserver, public Mis
   void handle_sim_events();
   void observe_positions();
   void observe(int boat, const std::string& cls, std::map<std::string, spn::Value> fields);
+  void announce_conditions(int run);
   void run_recharges();
   void advance_runtimes();
   void check_finished_runs();
