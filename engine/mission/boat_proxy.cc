@@ -117,6 +117,15 @@ std::optional<ArrivalReply> BoatProxy::on_arrival() {
   return ArrivalReply{order_.run, order_.cause};
 }
 
+std::optional<ArrivalReply> BoatProxy::on_failure() {
+  if (order_.kind != OrderKind::kPath && order_.kind != OrderKind::kGoto) return std::nullopt;
+  const ArrivalReply reply{order_.run, order_.cause};
+  order_.kind = OrderKind::kStopped;
+  following_ = -1;
+  origin_.clear();
+  return reply;
+}
+
 bool BoatProxy::has_remaining_path() const {
   return order_.kind == OrderKind::kPath && following_ >= 0 &&
          known_[static_cast<std::size_t>(following_)].next <

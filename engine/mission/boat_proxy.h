@@ -72,6 +72,9 @@ class BoatProxy {
   int on_waypoint_reached(int index);
   // The followed path or goto ended: the reply owed, if any.
   std::optional<ArrivalReply> on_arrival();
+  // The boat can no longer move (its battery is empty): the reply owed for the path or goto it
+  // was on, if any (a ProxyPathFailed); the path's progress is kept.
+  std::optional<ArrivalReply> on_failure();
 
   // True when the current path order has waypoints left (for the boat's mission state).
   bool has_remaining_path() const;

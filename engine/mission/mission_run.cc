@@ -213,6 +213,16 @@ void MissionRun::handle_sim_events() {
         operator_->on_battery_critical(e.boat);
         observe(e.boat, "BatteryCritical", {{"level", spn::Value::real(e.value)}});
         break;
+      case sim::SimEventKind::kBatteryEmpty:
+        if (const auto failed = proxies_[b].on_failure(); failed && run_active(failed->run)) {
+          const spn::ProxyId p = proxy_of(failed->run, e.boat);
+          if (p >= 0) {
+            spn::InputEvent ev = reply("ProxyPathFailed", failed->cause, p);
+            ev.fields["reason"] = spn::Value::string("battery empty");
+            post(failed->run, std::move(ev));
+          }
+        }
+        break;
       case sim::SimEventKind::kBatteryRecharged:
         operator_->on_recharged(e.boat);
         break;
