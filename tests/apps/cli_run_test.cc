@@ -126,6 +126,21 @@ TEST_F(Cli, MissingScenarioFile) {
       << r.err;
 }
 
+TEST_F(Cli, MissionErrorIsAFileLineColumnError) {
+  write("m.yaml",
+        "format: flotilla-scenario/1\n"
+        "include: " + std::string(FLOTILLA_SOURCE_DIR) + "/worlds/clv_lake.yaml\n"
+        "mission:\n"
+        "  execution: sometimes\n");
+  const Result r = run_cli("run '" + path("m.yaml") + "'", dir_);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find(path("m.yaml") +
+                       ":4:14: error: mission.execution: unknown execution model 'sometimes'"),
+            std::string::npos)
+      << r.err;
+  EXPECT_EQ(r.out, "");
+}
+
 TEST_F(Cli, BadOptionValues) {
   EXPECT_NE(run_cli("run --fidelity medium", dir_).code, 0);
   const Result r = run_cli("run --duration -5", dir_);
