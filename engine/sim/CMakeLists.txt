@@ -1,6 +1,12 @@
 # engine/sim: the fixed-step loop, batteries, boat controllers, recorder and trace format.
+# The trace records and reader are their own library (flotilla::trace, no Bullet), so the renderer
+# can play traces back without linking the physics.
+flotilla_library(trace
+  SOURCES trace_format.cc trace_reader.cc
+  PUBLIC_DEPS flotilla::core
+  PRIVATE_DEPS nlohmann_json::nlohmann_json)
 flotilla_library(sim
-  SOURCES battery.cc boat_controller.cc simulation.cc trace_format.cc trace_writer.cc
-          trace_reader.cc csv_writer.cc run_summary.cc scenario_setup.cc
-  PUBLIC_DEPS flotilla::core flotilla::fields flotilla::model flotilla::physics
+  SOURCES battery.cc boat_controller.cc simulation.cc trace_writer.cc csv_writer.cc run_summary.cc
+          scenario_setup.cc
+  PUBLIC_DEPS flotilla::core flotilla::fields flotilla::model flotilla::physics flotilla::trace
   PRIVATE_DEPS nlohmann_json::nlohmann_json)
