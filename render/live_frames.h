@@ -1,0 +1,42 @@
+// Frames rendered during a run: an observer that records the run in memory (LiveTraceRecorder) and
+// renders each scheduled frame as soon as the run has a sample at or after its time, so the frame
+// equals the one rendered later from the recorded trace. Frames go to a FrameOutput.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+
+#include "render/frame_output.h"
+#include "render/frame_schedule.h"
+#include "render/live_trace.h"
+#include "render/renderer.h"
+
+namespace flotilla::render {
+
+class LiveFrames : public sim::StepObserver {
+ public:
+  // `schedule` frame times (to_s at most the run's duration); `output` gets every frame in order.
+  // Throws what Renderer's constructor throws.
+  LiveFrames(const sim::Simulation& sim, const RenderOptions& options,
+             const FrameSchedule& schedule, FrameOutput* output);
+
+  void on_step(const sim::Simulation& sim, const std::vector<sim::SimEvent>& events) override;
+  // Records the end and renders the frames still due (up to the run's last sample).
+  void finish(const sim::Simulation& sim, const std::string& reason);
+
+  bool done() const { return next_ >= schedule_.frame_count(); }
+  std::int64_t frames_done() const { return next_; }
+  std::int64_t frame_count() const { return schedule_.frame_count(); }
+  const sim::Trace& trace() const { return recorder_.trace(); }
+
+ private:
+  void render_due();
+  LiveTraceRecorder recorder_;
+  Renderer renderer_;
+  FrameSchedule schedule_;
+  FrameOutput* output_;
+  std::int64_t next_ = 0;
+  bool finished_ = false;
+};
+
+}  // namespace flotilla::render

@@ -1,0 +1,49 @@
+// What a frame shows at simulated time t, computed from a trace (or the trace so far of a live
+// run) without GL: interpolated boat poses, trails, the mission overlays (locations visited,
+// incidents, operator clicks, plan marking) and the HUD's numbers. Only records at or before t
+// count, so a live run and its recorded trace give the same state.
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "engine/sim/trace_format.h"
+
+namespace flotilla::render {
+
+using Rgba = std::array<float, 4>;
+
+// A distinct colour for boat i (a fixed palette of 10, then golden-ratio hues).
+Rgba boat_colour(int index);
+
+struct BoatView {
+  std::string name;
+  sim::TraceBoatState state;  // interpolated at t
+  std::string state_text;     // the mission state when the mission records one, else the mode
+  Rgba colour{};
+  // Trail: samples [trail_begin, trail_end) of the trace (times in [t - trail, t]), then `state`.
+  std::size_t trail_begin = 0, trail_end = 0;
+};
+
+struct SceneState {
+  double time_s = 0.0;
+  std::vector<BoatView> boats;
+  std::vector<int> location_visitor;   // per world location: the boat that visited it, -1 pending
+  std::vector<std::string> incidents;  // active incidents, oldest first ("battery_pullout alpha")
+  int operator_clicks = 0;             // clicks of every operator action so far
+  std::string last_operator_action;    // "" when none
+  std::vector<std::pair<std::string, std::string>> plans;  // plan name -> running/completed/...
+  std::vector<std::pair<std::string, int>> plan_places;    // "plan/place" -> tokens (latest)
+  bool mission = false;  // the trace has mission records (up to t)
+};
+
+// Requires at least one sample. trail_s: how far back trails reach.
+SceneState make_scene_state(const sim::Trace& trace, double time_s, double trail_s);
+
+// "idle", "goto", "path", "station" for the trace's mode numbers.
+std::string mode_name(int mode);
+
+}  // namespace flotilla::render
