@@ -1,7 +1,9 @@
 // Frame times.
 #include "render/frame_schedule.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "render/render_error.h"
 
@@ -11,6 +13,16 @@ std::int64_t FrameSchedule::frame_count() const {
   if (!(to_s >= from_s)) return 0;
   // A tiny slack so that a `to` on the frame grid includes its frame despite rounding.
   return static_cast<std::int64_t>(std::floor((to_s - from_s) / step_s() + 1e-9)) + 1;
+}
+
+std::string video_comment(const FrameSchedule& s) {
+  char buf[200];
+  std::snprintf(buf, sizeof buf,
+                "flotilla: simulated time = %.6g s + %.6g x video time (%d fps, %lld frames from "
+                "%.6g s to %.6g s)",
+                s.from_s, s.speedup, s.fps, static_cast<long long>(s.frame_count()), s.from_s,
+                s.time_of(std::max<std::int64_t>(0, s.frame_count() - 1)));
+  return buf;
 }
 
 void check_schedule(const FrameSchedule& s) {

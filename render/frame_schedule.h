@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 
 namespace flotilla::render {
 
@@ -18,6 +19,10 @@ struct FrameSchedule {
     return from_s + static_cast<double>(frame) * step_s();
   }
 };
+
+// The container comment that maps video time to simulated time, e.g. "flotilla: simulated time
+// = 0 s + 10 x video time (30 fps, 301 frames from 0 s to 300 s)".
+std::string video_comment(const FrameSchedule& schedule);
 
 // Throws RenderError: fps not in (0, 240], speedup not > 0, or from/to not finite.
 void check_schedule(const FrameSchedule& schedule);

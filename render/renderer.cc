@@ -316,8 +316,9 @@ void Renderer::Impl::build_water() {
   tint_ny = std::clamp(static_cast<int>(std::lround(96.0 * size.y() / size.x())), 8, 256);
   const auto& var = header.world.current.variation;
   tint_varies = var.has_value() && var->amplitude != 0.0;
+  // Never below 0.5 m/s, so that a slow uniform current does not get the fastest tint.
   speed_scale_mps = std::max(
-      1e-3, current.nominal_max_speed_mps() * (1.0 + (var ? std::abs(var->amplitude) : 0)));
+      0.5, current.nominal_max_speed_mps() * (1.0 + (var ? std::abs(var->amplitude) : 0)));
   arrow_spacing_m = std::max(size.x(), size.y()) / 26.0;
   const int ax = static_cast<int>(size.x() / arrow_spacing_m);
   const int ay = static_cast<int>(size.y() / arrow_spacing_m);

@@ -8,6 +8,7 @@ extern "C" {
 #include <libavutil/dict.h>
 #include <libavutil/error.h>
 #include <libavutil/imgutils.h>
+#include <libavutil/log.h>
 #include <libavutil/opt.h>
 #include <libswscale/swscale.h>
 }
@@ -84,6 +85,8 @@ VideoEncoder::VideoEncoder(const std::string& path, const VideoSettings& s)
   if (codec == nullptr) {
     throw RenderError("this libavcodec has no H.264 encoder (install libavcodec-extra or libx264)");
   }
+  // libav's informational lines (x264's statistics) are not for our users; errors still show.
+  av_log_set_level(AV_LOG_ERROR);
   Av& a = *av_;
   int r = avformat_alloc_output_context2(&a.format, nullptr, "mp4", path.c_str());
   if (r < 0 || a.format == nullptr) {

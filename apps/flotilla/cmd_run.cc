@@ -1,6 +1,6 @@
 // `flotilla run [SCENARIO]`: simulate a scenario headless, record it, print and export a summary.
 // No argument runs the built-in default scenario (worlds/lake.yaml). Ctrl-C stops the run cleanly:
-// the trace, CSV and summary keep everything recorded so far.
+// the trace, CSV and summary keep everything recorded so far, and a video (--video) is finalised.
 #include <unistd.h>
 
 #include <atomic>
@@ -13,6 +13,7 @@
 
 #include "apps/flotilla/command_registry.h"
 #include "apps/flotilla/progress_bar.h"
+#include "apps/flotilla/run_scenario.h"
 #include "engine/core/diagnostics.h"
 #include "engine/physics/water_world.h"
 #include "engine/sim/csv_writer.h"
@@ -21,27 +22,52 @@
 #include "engine/sim/simulation.h"
 #include "engine/sim/trace_writer.h"
 #include "engine/world/scenario_loader.h"
+#include "render/frame_output.h"
+#include "render/live_frames.h"
+#include "render/render_error.h"
 
 namespace flotilla::cli {
 namespace {
-
-constexpr const char* kDefaultScenario = "builtin:worlds/lake.yaml";
 
 std::atomic<bool> g_interrupted{false};
 extern "C" void on_sigint(int /*signal*/) {
   g_interrupted.store(true);
 }
 
-struct RunOptions {
-  std::string scenario = kDefaultScenario;
-  std::optional<std::uint64_t> seed;
-  std::optional<double> duration_s;
-  std::string fidelity;  // "", "full" or "planar"
-  std::string trace_path, csv_path, summary_path;
-  bool quiet = false;
+// Frames rendered during the run: the output file and the observer that renders into it.
+struct LiveVideo {
+  std::unique_ptr<render::FrameOutput> output;
+  std::unique_ptr<render::LiveFrames> frames;
 };
 
-int run(const RunOptions& o) {
+LiveVideo start_video(const render::RenderJob& job, const sim::Simulation& simulation,
+                      double duration_s) {
+  render::FrameSchedule schedule;
+  if (job.at_s) {
+    if (*job.at_s > duration_s) {
+      throw render::RenderError("--at " + std::to_string(*job.at_s) +
+                                " s is after the end of the run (" + std::to_string(duration_s) +
+                                " s)");
+    }
+    schedule.from_s = schedule.to_s = *job.at_s;
+  } else {
+    schedule = render::make_schedule(job, 0.0, duration_s);
+  }
+  LiveVideo v;
+  if (job.kind == render::OutputKind::kPng) {
+    v.output = render::make_png_output(job.output_path);
+  } else {
+    render::VideoSettings settings = job.video;
+    settings.comment = render::video_comment(schedule);
+    v.output = render::make_video_output(job.output_path, settings);
+  }
+  v.frames = std::make_unique<render::LiveFrames>(simulation, job.render, schedule, v.output.get());
+  return v;
+}
+
+}  // namespace
+
+int run_scenario(const RunOptions& o) {
   world::ScenarioSpec scenario;
   try {
     scenario = world::load_scenario(o.scenario);
@@ -98,11 +124,26 @@ int run(const RunOptions& o) {
   simulation.add_observer(&counter);
   if (trace) simulation.add_observer(trace.get());
   if (csv) simulation.add_observer(csv.get());
+  LiveVideo video;
+  if (o.video) {
+    try {
+      video = start_video(*o.video, simulation, scenario.sim.duration_s);
+    } catch (const LoadError& e) {
+      std::cerr << e.what() << "\n";
+      report_error("cannot load the boat models to render");
+      return 2;
+    } catch (const render::RenderError& e) {
+      report_error(e.what());
+      return 2;
+    }
+    simulation.add_observer(video.frames.get());
+  }
 
   g_interrupted.store(false);
   auto previous = std::signal(SIGINT, on_sigint);
   const bool show_progress = !o.quiet && isatty(STDERR_FILENO);
-  ProgressBar bar(show_progress, "simulating");
+  ProgressBar bar(show_progress, video.frames ? "rendering" : "simulating",
+                  video.frames ? " frames/s" : "x real time");
   const auto start = std::chrono::steady_clock::now();
   std::string reason = "duration";
   int code = 0;
@@ -114,8 +155,14 @@ int run(const RunOptions& o) {
         break;
       }
       simulation.step();
+      if (video.frames && o.stop_when_rendered && video.frames->done()) break;
       if ((simulation.tick() & 0xff) == 0) {
-        bar.update(simulation.time_s(), scenario.sim.duration_s);
+        if (video.frames) {
+          bar.update(static_cast<double>(video.frames->frames_done()),
+                     static_cast<double>(video.frames->frame_count()));
+        } else {
+          bar.update(simulation.time_s(), scenario.sim.duration_s);
+        }
       }
     }
     if (code == 0 && simulation.tick() < simulation.duration_ticks()) reason = "idle";
@@ -123,6 +170,10 @@ int run(const RunOptions& o) {
     reason = std::string("error: ") + e.what();
     report_error(e.what());
     code = 3;
+  } catch (const render::RenderError& e) {
+    reason = std::string("error: ") + e.what();
+    report_error(e.what());
+    code = 2;
   }
   const double wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -136,6 +187,21 @@ int run(const RunOptions& o) {
     report_error(e.what());
     if (code == 0) code = 2;
   }
+  if (video.frames) {
+    // Frames still due are rendered only after a normal end; an interrupted video is closed as it
+    // is, and plays up to its last frame.
+    try {
+      if (code == 0) video.frames->finish(simulation, reason);
+      video.output->finish();
+    } catch (const std::exception& e) {
+      report_error(e.what());
+      if (code == 0) code = 2;
+    }
+    if (code == 130) {
+      report_error("video '" + o.video->output_path + "' finalised with " +
+                   std::to_string(video.output->frames()) + " frames");
+    }
+  }
   const sim::RunSummary summary = sim::summarize(simulation, wall_s, reason, counter.counts());
   if (!o.summary_path.empty()) {
     std::ofstream out(o.summary_path, std::ios::trunc);
@@ -145,11 +211,13 @@ int run(const RunOptions& o) {
       if (code == 0) code = 2;
     }
   }
-  if (!o.quiet) std::cout << sim::summary_text(summary) << std::flush;
+  if (!o.quiet && o.print_summary) std::cout << sim::summary_text(summary) << std::flush;
   if (code == 130)
     report_error("interrupted at t=" + std::to_string(simulation.time_s()) + " s; outputs kept");
   return code;
 }
+
+namespace {
 
 const CommandRegistration kRegistration(10, [](CLI::App& app) {
   auto opts = std::make_shared<RunOptions>();
@@ -166,7 +234,24 @@ const CommandRegistration kRegistration(10, [](CLI::App& app) {
   sub->add_option("--csv", opts->csv_path, "Write boat states as CSV, one row per boat per sample");
   sub->add_option("--summary", opts->summary_path, "Write the run summary as JSON");
   sub->add_flag("-q,--quiet", opts->quiet, "No progress bar and no summary on the terminal");
-  sub->callback([opts] { set_exit_code(run(*opts)); });
+  auto video_path = std::make_shared<std::string>();
+  sub->add_option("--video", *video_path,
+                  "Also render the run to this MP4 (as `flotilla render SCENARIO -o FILE`)");
+  sub->callback([opts, video_path] {
+    RunOptions o = *opts;
+    if (!video_path->empty()) {
+      render::RenderJobText text;
+      text.output_path = *video_path;
+      try {
+        o.video = render::make_render_job(text);
+      } catch (const render::RenderError& e) {
+        report_error(e.what());
+        set_exit_code(2);
+        return;
+      }
+    }
+    set_exit_code(run_scenario(o));
+  });
 });
 
 }  // namespace

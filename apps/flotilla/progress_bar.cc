@@ -6,9 +6,10 @@
 
 namespace flotilla::cli {
 
-ProgressBar::ProgressBar(bool enabled, std::string label)
+ProgressBar::ProgressBar(bool enabled, std::string label, std::string rate_unit)
     : enabled_(enabled),
       label_(std::move(label)),
+      rate_unit_(std::move(rate_unit)),
       start_(std::chrono::steady_clock::now()),
       last_(start_) {}
 
@@ -26,8 +27,8 @@ void ProgressBar::update(double done, double total) {
   const int filled = static_cast<int>(f * kWidth);
   std::string bar(static_cast<std::size_t>(filled), '#');
   bar.resize(kWidth, '.');
-  std::fprintf(stderr, "\r%s [%s] %5.1f%%  %.0fx real time  ETA %.0f s   ", label_.c_str(),
-               bar.c_str(), 100.0 * f, rate, eta);
+  std::fprintf(stderr, "\r%s [%s] %5.1f%%  %.0f%s  ETA %.0f s   ", label_.c_str(), bar.c_str(),
+               100.0 * f, rate, rate_unit_.c_str(), eta);
   std::fflush(stderr);
 }
 

@@ -8,7 +8,9 @@ namespace flotilla::cli {
 
 class ProgressBar {
  public:
-  ProgressBar(bool enabled, std::string label);
+  // `rate_unit` follows the rate (done units per wall second): "x real time" for simulated
+  // seconds, "frames/s" for frames.
+  ProgressBar(bool enabled, std::string label, std::string rate_unit = "x real time");
   // `done` of `total` units (e.g. simulated seconds); redraws at most every 100 ms.
   void update(double done, double total);
   void finish();
@@ -16,6 +18,7 @@ class ProgressBar {
  private:
   bool enabled_;
   std::string label_;
+  std::string rate_unit_;
   std::chrono::steady_clock::time_point start_, last_;
   bool drawn_ = false;
 };
