@@ -205,10 +205,8 @@ ThreadedVideoEncoder::~ThreadedVideoEncoder() {
 }
 
 Image ThreadedVideoEncoder::take_buffer() {
-  std::unique_lock lock(mutex_);
-  changed_.wait(lock, [this] { return in_flight_ < queue_size_ || error_; });
+  std::lock_guard lock(mutex_);
   if (error_) std::rethrow_exception(error_);
-  ++in_flight_;
   if (free_.empty()) return Image();
   Image image = std::move(free_.back());
   free_.pop_back();
@@ -216,7 +214,11 @@ Image ThreadedVideoEncoder::take_buffer() {
 }
 
 void ThreadedVideoEncoder::submit(Image frame) {
-  std::lock_guard lock(mutex_);
+  std::unique_lock lock(mutex_);
+  // Back-pressure: the renderer waits while the encoder is queue_size frames behind.
+  changed_.wait(lock, [this] {
+    return static_cast<int>(pending_.size()) < queue_size_ || error_ != nullptr;
+  });
   if (error_) std::rethrow_exception(error_);
   pending_.push_back(std::move(frame));
   ++submitted_;
@@ -232,6 +234,7 @@ void ThreadedVideoEncoder::run() {
       if (pending_.empty()) return;  // closing, and every frame is encoded
       frame = std::move(pending_.front());
       pending_.pop_front();
+      changed_.notify_all();
     }
     try {
       encoder_.add_frame(frame);
@@ -243,9 +246,8 @@ void ThreadedVideoEncoder::run() {
       return;
     }
     std::lock_guard lock(mutex_);
-    free_.push_back(std::move(frame));
-    --in_flight_;
-    changed_.notify_all();
+    // Recycled for take_buffer(): no allocation per frame once the queue is warm.
+    if (static_cast<int>(free_.size()) <= queue_size_) free_.push_back(std::move(frame));
   }
 }
 

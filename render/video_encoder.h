@@ -63,9 +63,10 @@ class ThreadedVideoEncoder {
   ThreadedVideoEncoder(const ThreadedVideoEncoder&) = delete;
   ThreadedVideoEncoder& operator=(const ThreadedVideoEncoder&) = delete;
 
-  // An image to render the next frame into (blocks while the queue is full).
+  // An image to render the next frame into (a recycled one when there is one).
   Image take_buffer();
-  // Queues a frame for encoding. Rethrows an error of the encoding thread.
+  // Queues a frame for encoding; blocks while queue_size frames wait. Rethrows an error of the
+  // encoding thread.
   void submit(Image frame);
   // Waits for every queued frame, then finishes the video. Rethrows an encoding error.
   void finish();
@@ -79,7 +80,6 @@ class ThreadedVideoEncoder {
   std::condition_variable changed_;
   std::deque<Image> pending_;
   std::vector<Image> free_;
-  int in_flight_ = 0;  // images handed out or queued
   bool closing_ = false;
   bool finished_ = false;
   std::exception_ptr error_;

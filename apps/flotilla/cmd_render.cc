@@ -11,6 +11,7 @@
 #include "apps/flotilla/progress_bar.h"
 #include "apps/flotilla/run_scenario.h"
 #include "engine/core/diagnostics.h"
+#include "engine/core/file_io.h"
 #include "engine/sim/trace_reader.h"
 #include "render/frame_output.h"
 #include "render/render_error.h"
@@ -34,6 +35,24 @@ struct RenderCommand {
   bool quiet = false;
 };
 
+// A relative model path of a trace that does not exist from here is looked for next to the trace,
+// then among the built-in models (a trace recorded elsewhere still finds the shipped boats).
+void resolve_model_paths(const std::string& trace_path, sim::TraceHeader* header) {
+  for (sim::TraceBoat& b : header->boats) {
+    if (b.model_path.empty() || b.model_path.starts_with(kBuiltinPrefix) ||
+        b.model_path.starts_with("/") || file_exists(b.model_path)) {
+      continue;
+    }
+    for (const std::string& candidate : {resolve_relative(trace_path, b.model_path),
+                                         std::string(kBuiltinPrefix) + b.model_path}) {
+      if (file_exists(candidate)) {
+        b.model_path = candidate;
+        break;
+      }
+    }
+  }
+}
+
 // Plays a recorded trace back into frames.
 int render_trace(const std::string& trace_path, const render::RenderJob& job, bool quiet) {
   sim::Trace trace;
@@ -48,6 +67,7 @@ int render_trace(const std::string& trace_path, const render::RenderJob& job, bo
     report_error("trace '" + trace_path + "' has no samples to render");
     return 2;
   }
+  resolve_model_paths(trace_path, &trace.header);
   const double start = trace.samples.front().time_s, end = trace.samples.back().time_s;
   std::unique_ptr<render::Renderer> renderer;
   std::unique_ptr<render::FrameOutput> output;

@@ -1,0 +1,41 @@
+// Render test fixtures.
+#include "tests/render/render_fixtures.h"
+
+#include <random>
+
+#include "engine/sim/trace_reader.h"
+
+namespace flotilla::render::testing {
+
+std::string small_trace_path() {
+  return std::string(FLOTILLA_SOURCE_DIR) + "/tests/render/data/small.trace";
+}
+
+sim::Trace small_trace() {
+  sim::Trace t = sim::read_trace(small_trace_path());
+  for (sim::TraceBoat& b : t.header.boats) {
+    b.model_path = std::string(FLOTILLA_SOURCE_DIR) + "/" + b.model_path;
+  }
+  return t;
+}
+
+RenderOptions small_options(const std::string& camera) {
+  RenderOptions o;
+  o.width = 320;
+  o.height = 180;
+  o.camera = parse_camera(camera);
+  return o;
+}
+
+TempDir::TempDir() {
+  dir_ = std::filesystem::temp_directory_path() /
+         ("flotilla-render-" + std::to_string(std::random_device{}()));
+  std::filesystem::create_directories(dir_);
+}
+
+TempDir::~TempDir() {
+  std::error_code ec;
+  std::filesystem::remove_all(dir_, ec);
+}
+
+}  // namespace flotilla::render::testing
