@@ -26,7 +26,6 @@ constexpr Rgba kObstacleEdge{0.20f, 0.20f, 0.20f, 1.0f};
 constexpr Rgba kDanger{0.92f, 0.16f, 0.12f, 0.30f};
 constexpr Rgba kDangerEdge{0.92f, 0.16f, 0.12f, 0.85f};
 constexpr Rgba kOtherArea{0.95f, 0.85f, 0.30f, 0.18f};
-constexpr Rgba kRange{1.0f, 1.0f, 1.0f, 0.05f};
 constexpr Rgba kRangeEdge{1.0f, 1.0f, 1.0f, 0.45f};
 constexpr Rgba kArrow{1.0f, 1.0f, 1.0f, 0.45f};
 constexpr Rgba kPending{1.0f, 1.0f, 1.0f, 0.85f};
@@ -317,8 +316,8 @@ void Renderer::Impl::build_water() {
   const auto& var = header.world.current.variation;
   tint_varies = var.has_value() && var->amplitude != 0.0;
   // Never below 0.5 m/s, so that a slow uniform current does not get the fastest tint.
-  speed_scale_mps = std::max(
-      0.5, current.nominal_max_speed_mps() * (1.0 + (var ? std::abs(var->amplitude) : 0)));
+  speed_scale_mps =
+      std::max(0.5, current.nominal_max_speed_mps() * (1.0 + (var ? std::abs(var->amplitude) : 0)));
   arrow_spacing_m = std::max(size.x(), size.y()) / 26.0;
   const int ax = static_cast<int>(size.x() / arrow_spacing_m);
   const int ay = static_cast<int>(size.y() / arrow_spacing_m);
@@ -380,7 +379,7 @@ void Renderer::Impl::build_statics(double px) {
   if (w.base_station) {
     const Vec2 c = w.base_station->position_m;
     const double r = w.base_station->radio_range_m;
-    statics.disc(c, r, 0.0f, kRange, 96);
+    // The range as a ring only: a translucent disc over most of the frame costs a blended fill.
     statics.ring(c, r - 0.75 * px, r + 0.75 * px, 0.0f, kRangeEdge, 160);
   }
 }

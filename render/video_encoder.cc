@@ -146,7 +146,7 @@ VideoEncoder::VideoEncoder(const std::string& path, const VideoSettings& s)
   r = av_frame_get_buffer(a.frame, 0);
   if (r < 0) throw RenderError("cannot allocate a video frame: " + av_text(r));
   a.sws = sws_getContext(s.width, s.height, AV_PIX_FMT_RGBA, s.width, s.height, AV_PIX_FMT_YUV420P,
-                         SWS_BILINEAR | SWS_ACCURATE_RND | SWS_BITEXACT, nullptr, nullptr, nullptr);
+                         SWS_BILINEAR, nullptr, nullptr, nullptr);
   if (a.sws == nullptr) throw RenderError("cannot set up the RGBA to YUV conversion");
   width_ = s.width;
   height_ = s.height;
