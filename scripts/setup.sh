@@ -8,6 +8,8 @@ packages=(
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   googletest libgtest-dev libgmock-dev libbenchmark-dev
   clang libclang-rt-14-dev
+  libosmesa6-dev libegl-dev libfreetype-dev fonts-dejavu-core libpng-dev
+  libavcodec-dev libavformat-dev libavutil-dev libswscale-dev
 )
 
 missing=()

@@ -7,6 +7,7 @@
 #include <filesystem>
 
 #include "render/png_io.h"
+#include "render/render_error.h"
 #include "tests/render/render_fixtures.h"
 
 namespace flotilla::render {
@@ -79,6 +80,28 @@ TEST(Determinism, CompareImagesReportsTheDifference) {
   EXPECT_EQ(d.max_channel_difference, 100);
   EXPECT_EQ(d.diff.pixel(1, 2)[0], 255);  // marked red
   EXPECT_FALSE(compare_images(x, Image(3, 4), 10).same_size);
+}
+
+}  // namespace
+}  // namespace flotilla::render
+
+namespace flotilla::render {
+namespace {
+
+TEST(Backends, EglSurfacelessDrawsTheSameFrameAsOsMesa) {
+  const sim::Trace trace = testing::small_trace();
+  RenderOptions egl = testing::small_options();
+  egl.backend = GlBackend::kEglSurfaceless;
+  std::unique_ptr<Renderer> with_egl;
+  try {
+    with_egl = std::make_unique<Renderer>(trace.header, egl);
+  } catch (const RenderError& e) {
+    GTEST_SKIP() << "no EGL surfaceless context here: " << e.what();
+  }
+  Renderer with_osmesa(trace.header, testing::small_options());
+  const ImageDifference d =
+      compare_images(with_egl->render(trace, 10.0), with_osmesa.render(trace, 10.0), 2);
+  EXPECT_EQ(d.pixels_over_tolerance, 0) << "max difference " << d.max_channel_difference;
 }
 
 }  // namespace
