@@ -120,7 +120,7 @@ CameraView make_camera(CameraKind kind, const WorldBounds& bounds, int width, in
     }
     case CameraKind::kFree: {
       const double radius = 0.5 * size.norm();
-      const double dist = radius / std::sin(kFovY / 2.0) * 0.9;
+      const double dist = radius / std::sin(kFovY / 2.0) * 0.72;  // the tilt foreshortens y
       const double elev = 35.0 * std::numbers::pi / 180.0;
       const double az = -100.0 * std::numbers::pi / 180.0;
       const Eigen::Vector3d look(centre.x(), centre.y(), 0.0);
