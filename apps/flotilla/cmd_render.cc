@@ -43,8 +43,8 @@ void resolve_model_paths(const std::string& trace_path, sim::TraceHeader* header
         b.model_path.starts_with("/") || file_exists(b.model_path)) {
       continue;
     }
-    for (const std::string& candidate : {resolve_relative(trace_path, b.model_path),
-                                         std::string(kBuiltinPrefix) + b.model_path}) {
+    for (const std::string& candidate :
+         {resolve_relative(trace_path, b.model_path), std::string(kBuiltinPrefix) + b.model_path}) {
       if (file_exists(candidate)) {
         b.model_path = candidate;
         break;
@@ -171,7 +171,7 @@ const CommandRegistration kRegistration(15, [](CLI::App& app) {
   CLI::App* sub = app.add_subcommand(
       "render", "Render a run to MP4 (H.264) or one frame to PNG, from a scenario or a --trace");
   sub->add_option("scenario", c->scenario,
-                  "Scenario to simulate and render (default: the built-in lake)");
+                  "Scenario to simulate and render (default: builtin:worlds/clv_lake.yaml)");
   sub->add_option("--trace", c->trace_path, "Play back a recorded trace instead of simulating");
   sub->add_option("-o,--output", c->job.output_path, "Output file: .mp4 (video) or .png (--at)")
       ->required();

@@ -10,7 +10,7 @@
 
 namespace flotilla::cli {
 
-inline constexpr const char* kDefaultScenario = "builtin:worlds/lake.yaml";
+inline constexpr const char* kDefaultScenario = "builtin:worlds/clv_lake.yaml";
 
 struct RunOptions {
   std::string scenario = kDefaultScenario;
