@@ -23,9 +23,12 @@ spn::InputEvent reply(const char* cls, spn::OutputId cause, spn::ProxyId proxy) 
 
 const char* to_string(ResolutionPlan p) {
   switch (p) {
-    case ResolutionPlan::kAssemble: return "assemble";
-    case ResolutionPlan::kRecharge: return "recharge";
-    case ResolutionPlan::kTraverse: return "traverse";
+    case ResolutionPlan::kAssemble:
+      return "assemble";
+    case ResolutionPlan::kRecharge:
+      return "recharge";
+    case ResolutionPlan::kTraverse:
+      return "traverse";
   }
   return "?";
 }
@@ -105,15 +108,16 @@ void MissionRun::set_globals(PlanRun& run) {
       // A plan declaring the global with another type keeps its own initial value.
     }
   };
-  Vec2 safe = world.assembly_points.empty() ? Vec2(0.0, 0.0)
-                                            : world.assembly_points.front().position_m;
+  Vec2 safe =
+      world.assembly_points.empty() ? Vec2(0.0, 0.0) : world.assembly_points.front().position_m;
   for (const world::NamedPoint& p : world.assembly_points) {
     if (p.name == spec_.assembly_point) safe = p.position_m;
   }
   set("safe_point", spn::Value::point(to_point(safe)));
   set("assembly_spacing_m", spn::Value::real(spec_.assembly_spacing_m));
   if (!world.recharge_stations.empty()) {
-    set("recharge_station", spn::Value::point(to_point(world.recharge_stations.front().position_m)));
+    set("recharge_station",
+        spn::Value::point(to_point(world.recharge_stations.front().position_m)));
   }
   set("battery_swap_s", spn::Value::real(spec_.pullout.swap_time_s));
   if (spec_.station) {
@@ -256,7 +260,8 @@ void MissionRun::observe_positions() {
       } else {
         inside_[i].erase(area.name);
       }
-      observe(b, in ? "ProxyEnteredArea" : "ProxyLeftArea", {{"area", spn::Value::string(area.name)}});
+      observe(b, in ? "ProxyEnteredArea" : "ProxyLeftArea",
+              {{"area", spn::Value::string(area.name)}});
       if (spec_.dangerous_area && spec_.dangerous_area->area == area.name) {
         operator_->on_area(b, in);
       }
@@ -266,6 +271,33 @@ void MissionRun::observe_positions() {
       const bool out = d > world.base_station->radio_range_m;
       if (out && !out_of_range_[i]) observe(b, "SignalLow", {{"distance_m", spn::Value::real(d)}});
       out_of_range_[i] = out ? 1 : 0;
+    }
+  }
+}
+
+void MissionRun::announce_conditions(int run) {
+  // A mission that starts hears what already holds: boats beyond the radio range or inside areas.
+  const world::WorldSpec& world = sim_.scenario().world;
+  for (int b : joined_) {
+    const auto i = static_cast<std::size_t>(b);
+    if (proxy_of(run, b) < 0) continue;
+    std::map<std::string, spn::Value> fields;
+    auto post_one = [&](const char* cls, std::map<std::string, spn::Value> f) {
+      spn::InputEvent ev;
+      ev.class_name = cls;
+      ev.plan_instance = runs_[static_cast<std::size_t>(run)]->mission;
+      ev.relevant_proxies = {proxy_of(run, b)};
+      ev.fields = std::move(f);
+      runs_[static_cast<std::size_t>(run)]->runtime->post(std::move(ev));
+    };
+    for (const world::NamedArea& area : world.areas) {
+      if (inside_[i].contains(area.name)) {
+        post_one("ProxyEnteredArea", {{"area", spn::Value::string(area.name)}});
+      }
+    }
+    if (out_of_range_[i] && world.base_station) {
+      const double d = (boat_position(b) - world.base_station->position_m).norm();
+      post_one("SignalLow", {{"distance_m", spn::Value::real(d)}});
     }
   }
 }
@@ -421,6 +453,7 @@ void MissionRun::restart_main() {
   r.mission = r.runtime->start();
   r.finished = false;
   ++plan_starts_;
+  announce_conditions(0);
   sim::TraceMissionEvent e;
   e.kind = "plan_status";
   e.detail = r.runtime->library().root().name;
@@ -431,13 +464,20 @@ void MissionRun::restart_main() {
 int MissionRun::start_resolution(ResolutionPlan plan, const std::vector<int>& boats) {
   std::shared_ptr<const spn::PlanLibrary> library;
   switch (plan) {
-    case ResolutionPlan::kAssemble: library = scenario_.assemble_plan; break;
-    case ResolutionPlan::kRecharge: library = scenario_.recharge_plan; break;
-    case ResolutionPlan::kTraverse: library = scenario_.traverse_plan; break;
+    case ResolutionPlan::kAssemble:
+      library = scenario_.assemble_plan;
+      break;
+    case ResolutionPlan::kRecharge:
+      library = scenario_.recharge_plan;
+      break;
+    case ResolutionPlan::kTraverse:
+      library = scenario_.traverse_plan;
+      break;
   }
   const int run = make_run(to_string(plan), library, boats);
   PlanRun& r = *runs_.back();
   r.mission = r.runtime->start();
+  announce_conditions(run);
   sim::TraceMissionEvent e;
   e.kind = "plan_status";
   e.detail = r.runtime->library().root().name;

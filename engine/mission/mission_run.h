@@ -64,6 +64,7 @@ class MissionRun : public sim::ControlHook, public sim::StepObserver, public Mis
   const std::vector<std::vector<int>>& visits_by_boat() const { return visits_by_boat_; }
   const SimulatedOperator& simulated_operator() const { return *operator_; }
   const LocationIndex& locations() const { return *locations_; }
+  const BoatProxy& proxy(int boat) const { return proxies_.at(static_cast<std::size_t>(boat)); }
   const planning::PathPlanner& planner() const { return *planner_; }
   const spn::Runtime& main_runtime() const;
   spn::InstanceId main_mission() const;
@@ -112,6 +113,7 @@ class MissionRun : public sim::ControlHook, public sim::StepObserver, public Mis
   void handle_sim_events();
   void observe_positions();
   void observe(int boat, const std::string& cls, std::map<std::string, spn::Value> fields);
+  void announce_conditions(int run);
   void run_recharges();
   void advance_runtimes();
   void check_finished_runs();
@@ -134,9 +136,9 @@ class MissionRun : public sim::ControlHook, public sim::StepObserver, public Mis
   std::unique_ptr<LocationIndex> locations_;
   std::unique_ptr<AgentServices> services_;
   std::unique_ptr<SimulatedOperator> operator_;
-  std::vector<BoatProxy> proxies_;        // by boat
+  std::vector<BoatProxy> proxies_;  // by boat
   std::vector<std::unique_ptr<PlanRun>> runs_;
-  std::vector<int> joined_;               // boats, in join order
+  std::vector<int> joined_;  // boats, in join order
   std::size_t next_join_ = 0;
   std::vector<sim::SimEvent> pending_events_;
   std::vector<PendingSwap> swaps_;
@@ -144,9 +146,9 @@ class MissionRun : public sim::ControlHook, public sim::StepObserver, public Mis
   std::vector<std::vector<int>> visits_by_boat_;  // by boat
   std::vector<double> idle_s_;
   std::vector<int> recharges_;
-  std::vector<std::set<std::string>> inside_;     // by boat: watched areas it is in
-  std::vector<char> out_of_range_;                // by boat: beyond the base station's radio
-  std::vector<std::string> boat_state_;           // last recorded mission state, by boat
+  std::vector<std::set<std::string>> inside_;  // by boat: watched areas it is in
+  std::vector<char> out_of_range_;             // by boat: beyond the base station's radio
+  std::vector<std::string> boat_state_;        // last recorded mission state, by boat
   std::vector<std::pair<std::string, int>> last_marking_;
   bool announced_ = false;  // the `locations` record was written
   std::optional<double> completed_at_s_;
