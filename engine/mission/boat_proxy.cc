@@ -126,12 +126,6 @@ std::optional<ArrivalReply> BoatProxy::on_failure() {
   return reply;
 }
 
-bool BoatProxy::has_remaining_path() const {
-  return order_.kind == OrderKind::kPath && following_ >= 0 &&
-         known_[static_cast<std::size_t>(following_)].next <
-             known_[static_cast<std::size_t>(following_)].points.size();
-}
-
 std::optional<Vec2> BoatProxy::last_path_end() const {
   if (last_followed_ < 0) return std::nullopt;
   const KnownPath& k = known_[static_cast<std::size_t>(last_followed_)];

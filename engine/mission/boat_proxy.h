@@ -76,8 +76,6 @@ class BoatProxy {
   // was on, if any (a ProxyPathFailed); the path's progress is kept.
   std::optional<ArrivalReply> on_failure();
 
-  // True when the current path order has waypoints left (for the boat's mission state).
-  bool has_remaining_path() const;
   // Where the last path order ends (its final waypoint); empty when it never had one.
   std::optional<Vec2> last_path_end() const;
 

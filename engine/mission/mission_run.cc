@@ -291,7 +291,6 @@ void MissionRun::announce_conditions(int run) {
   for (int b : joined_) {
     const auto i = static_cast<std::size_t>(b);
     if (proxy_of(run, b) < 0) continue;
-    std::map<std::string, spn::Value> fields;
     auto post_one = [&](const char* cls, std::map<std::string, spn::Value> f) {
       spn::InputEvent ev;
       ev.class_name = cls;
