@@ -63,13 +63,7 @@ void MissionRun::register_handlers(int run) {
         if (it != paths->as_proxy_paths().end()) path = to_path(it->second);
       }
       if (path.empty()) {  // nothing to do for this boat: done at once
-        post(run, [&] {
-          spn::InputEvent r;
-          r.class_name = "ProxyPathCompleted";
-          r.cause = ev.id;
-          r.relevant_proxies = {proxy};
-          return r;
-        }());
+        post(run, proxy_reply("ProxyPathCompleted", ev.id, proxy));
         return;
       }
       reply_arrival(

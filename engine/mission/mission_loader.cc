@@ -57,12 +57,23 @@ std::optional<Vec2> read_point(const YamlValue& v, const world::WorldSpec& w, Di
   return world::read_vec2(v, sink, what);
 }
 
-std::optional<ExecutionModel> parse_execution(const std::string& s) {
-  if (s == "interrupt") return ExecutionModel::kInterrupt;
-  if (s == "standard") return ExecutionModel::kStandard;
-  if (s == "interrupt_reassign") return ExecutionModel::kInterruptReassign;
-  if (s == "standard_reassign") return ExecutionModel::kStandardReassign;
-  return std::nullopt;
+// `key` of `m` as one of the named `choices` (the first is the default); anything else is an
+// error "<what>: unknown <noun> '<word>'" with a hint, and leaves `out` unchanged.
+template <typename T>
+void read_choice(LayeredMap& m, DiagnosticSink& sink, const std::string& key,
+                 const std::string& what, const std::string& noun,
+                 const std::vector<std::pair<std::string, T>>& choices, T& out) {
+  const std::string word = m.optional_string(key, choices.front().first);
+  std::vector<std::string> names;
+  for (const auto& [name, value] : choices) {
+    if (name == word) {
+      out = value;
+      return;
+    }
+    names.push_back(name);
+  }
+  sink.error(m.get(key).where(), what + ": unknown " + noun + " '" + word + "'",
+             hint_for(word, names));
 }
 
 std::string plan_path(LayeredMap& m, const std::string& key, const std::string& fallback_rel,
@@ -218,24 +229,14 @@ void read_allocation(const LayeredValue& v, DiagnosticSink& sink, MissionSpec& m
   if (!v.defined()) return;
   LayeredMap m(v, sink, "mission.allocation");
   if (!m.ok()) return;
-  const std::string bid = m.optional_string("bid", "cost_increase");
-  if (bid == "cost_increase") {
-    ms.allocation_bid = planning::AuctionBid::kCostIncrease;
-  } else if (bid == "total_cost") {
-    ms.allocation_bid = planning::AuctionBid::kTotalCost;
-  } else {
-    sink.error(m.get("bid").where(), "mission.allocation.bid: unknown bid '" + bid + "'",
-               hint_for(bid, {"cost_increase", "total_cost"}));
-  }
-  const std::string order = m.optional_string("order", "input");
-  if (order == "input") {
-    ms.allocation_order = planning::AuctionOrder::kInputOrder;
-  } else if (order == "cheapest_first") {
-    ms.allocation_order = planning::AuctionOrder::kCheapestFirst;
-  } else {
-    sink.error(m.get("order").where(), "mission.allocation.order: unknown order '" + order + "'",
-               hint_for(order, {"input", "cheapest_first"}));
-  }
+  read_choice<planning::AuctionBid>(m, sink, "bid", "mission.allocation.bid", "bid",
+                                    {{"cost_increase", planning::AuctionBid::kCostIncrease},
+                                     {"total_cost", planning::AuctionBid::kTotalCost}},
+                                    ms.allocation_bid);
+  read_choice<planning::AuctionOrder>(m, sink, "order", "mission.allocation.order", "order",
+                                      {{"input", planning::AuctionOrder::kInputOrder},
+                                       {"cheapest_first", planning::AuctionOrder::kCheapestFirst}},
+                                      ms.allocation_order);
   m.finish();
 }
 
@@ -387,14 +388,12 @@ MissionSpec read_mission(const LayeredValue& v, world::ScenarioSpec& s, Diagnost
       }
     }
   }
-  const std::string exec = m.optional_string("execution", "interrupt");
-  if (auto e = parse_execution(exec)) {
-    ms.execution = *e;
-  } else {
-    sink.error(
-        m.get("execution").where(), "mission.execution: unknown execution model '" + exec + "'",
-        hint_for(exec, {"interrupt", "standard", "interrupt_reassign", "standard_reassign"}));
-  }
+  read_choice<ExecutionModel>(m, sink, "execution", "mission.execution", "execution model",
+                              {{"interrupt", ExecutionModel::kInterrupt},
+                               {"standard", ExecutionModel::kStandard},
+                               {"interrupt_reassign", ExecutionModel::kInterruptReassign},
+                               {"standard_reassign", ExecutionModel::kStandardReassign}},
+                              ms.execution);
   const std::string base = ms.plan_path.empty() ? s.source_path : ms.plan_path;
   if (is_standard(ms.execution) && !ms.plan_path.empty()) {
     ms.assemble_plan_path = plan_path(m, "assemble_plan", "assemble.yaml", base);

@@ -24,7 +24,17 @@ std::vector<std::pair<std::string, int>> MissionRun::marking(const PlanRun& run)
   return {counts.begin(), counts.end()};
 }
 
+void MissionRun::record_plan_status(const PlanRun& run, double status) {
+  sim::TraceMissionEvent e;
+  e.kind = "plan_status";
+  e.detail = run.runtime->library().root().name;
+  e.value = status;
+  record(std::move(e));
+}
+
 void MissionRun::record_plan_state() {
+  if (!marking_dirty_) return;
+  marking_dirty_ = false;
   std::map<std::string, int> all;
   for (const auto& run : runs_) {
     for (const auto& [place, n] : marking(*run)) all[place] += n;

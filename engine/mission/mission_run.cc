@@ -9,17 +9,13 @@
 #include "engine/core/geometry.h"
 
 namespace flotilla::mission {
-namespace {
-
-spn::InputEvent reply(const char* cls, spn::OutputId cause, spn::ProxyId proxy) {
+spn::InputEvent MissionRun::proxy_reply(const char* cls, spn::OutputId cause, spn::ProxyId proxy) {
   spn::InputEvent ev;
   ev.class_name = cls;
   ev.cause = cause;
   if (proxy >= 0) ev.relevant_proxies = {proxy};
   return ev;
 }
-
-}  // namespace
 
 const char* to_string(ResolutionPlan p) {
   switch (p) {
@@ -217,7 +213,7 @@ void MissionRun::handle_sim_events() {
         if (const auto failed = proxies_[b].on_failure(); failed && run_active(failed->run)) {
           const spn::ProxyId p = proxy_of(failed->run, e.boat);
           if (p >= 0) {
-            spn::InputEvent ev = reply("ProxyPathFailed", failed->cause, p);
+            spn::InputEvent ev = proxy_reply("ProxyPathFailed", failed->cause, p);
             ev.fields["reason"] = spn::Value::string("battery empty");
             post(failed->run, std::move(ev));
           }
@@ -237,23 +233,26 @@ void MissionRun::reply_arrival(const std::optional<ArrivalReply>& arrival, int b
   if (!run_active(arrival->run)) return;
   const spn::ProxyId p = proxy_of(arrival->run, boat);
   if (p < 0) return;
-  post(arrival->run, reply("ProxyPathCompleted", arrival->cause, p));
+  post(arrival->run, proxy_reply("ProxyPathCompleted", arrival->cause, p));
 }
 
 void MissionRun::observe(int boat, const std::string& cls,
-                         std::map<std::string, spn::Value> fields) {
+                         const std::map<std::string, spn::Value>& fields) {
   for (std::size_t r = 0; r < runs_.size(); ++r) {
-    const int run = static_cast<int>(r);
-    if (!run_active(run)) continue;
-    const spn::ProxyId p = proxy_of(run, boat);
-    if (p < 0) continue;
-    spn::InputEvent ev;
-    ev.class_name = cls;
-    ev.plan_instance = runs_[r]->mission;
-    ev.relevant_proxies = {p};
-    ev.fields = fields;
-    runs_[r]->runtime->post(std::move(ev));
+    if (run_active(static_cast<int>(r))) observe_in(static_cast<int>(r), boat, cls, fields);
   }
+}
+
+void MissionRun::observe_in(int run, int boat, const std::string& cls,
+                            const std::map<std::string, spn::Value>& fields) {
+  const spn::ProxyId p = proxy_of(run, boat);
+  if (p < 0) return;
+  spn::InputEvent ev;
+  ev.class_name = cls;
+  ev.plan_instance = runs_[static_cast<std::size_t>(run)]->mission;
+  ev.relevant_proxies = {p};
+  ev.fields = fields;
+  runs_[static_cast<std::size_t>(run)]->runtime->post(std::move(ev));
 }
 
 void MissionRun::observe_positions() {
@@ -290,23 +289,14 @@ void MissionRun::announce_conditions(int run) {
   const world::WorldSpec& world = sim_.scenario().world;
   for (int b : joined_) {
     const auto i = static_cast<std::size_t>(b);
-    if (proxy_of(run, b) < 0) continue;
-    auto post_one = [&](const char* cls, std::map<std::string, spn::Value> f) {
-      spn::InputEvent ev;
-      ev.class_name = cls;
-      ev.plan_instance = runs_[static_cast<std::size_t>(run)]->mission;
-      ev.relevant_proxies = {proxy_of(run, b)};
-      ev.fields = std::move(f);
-      runs_[static_cast<std::size_t>(run)]->runtime->post(std::move(ev));
-    };
     for (const world::NamedArea& area : world.areas) {
       if (inside_[i].contains(area.name)) {
-        post_one("ProxyEnteredArea", {{"area", spn::Value::string(area.name)}});
+        observe_in(run, b, "ProxyEnteredArea", {{"area", spn::Value::string(area.name)}});
       }
     }
     if (out_of_range_[i] && world.base_station) {
       const double d = (boat_position(b) - world.base_station->position_m).norm();
-      post_one("SignalLow", {{"distance_m", spn::Value::real(d)}});
+      observe_in(run, b, "SignalLow", {{"distance_m", spn::Value::real(d)}});
     }
   }
 }
@@ -330,6 +320,8 @@ void MissionRun::advance_runtimes() {
   for (auto& run : runs_) {
     if (run->finished) continue;
     run->runtime->advance_to(std::max(now, run->runtime->now_s()));
+    // Every marking change is a runtime record: only then can the marking have changed.
+    if (!run->runtime->records().empty()) marking_dirty_ = true;
     for (const spn::Record& r : run->runtime->records()) {
       sim::TraceMissionEvent e;
       e.kind = "spn";
@@ -347,11 +339,7 @@ void MissionRun::check_finished_runs() {
     const spn::InstanceStatus status = run.runtime->status(run.mission);
     if (status == spn::InstanceStatus::kRunning) continue;
     run.finished = true;
-    sim::TraceMissionEvent e;
-    e.kind = "plan_status";
-    e.detail = run.runtime->library().root().name;
-    e.value = status == spn::InstanceStatus::kCompleted ? 1.0 : 2.0;
-    record(std::move(e));
+    record_plan_status(run, status == spn::InstanceStatus::kCompleted ? 1.0 : 2.0);
     if (r == 0 && status == spn::InstanceStatus::kCompleted && !completed_at_s_) {
       completed_at_s_ = sim_.time_s();
     }
@@ -463,11 +451,7 @@ void MissionRun::restart_main() {
   r.finished = false;
   ++plan_starts_;
   announce_conditions(0);
-  sim::TraceMissionEvent e;
-  e.kind = "plan_status";
-  e.detail = r.runtime->library().root().name;
-  e.value = 0.0;
-  record(std::move(e));
+  record_plan_status(r, 0.0);
 }
 
 int MissionRun::start_resolution(ResolutionPlan plan, const std::vector<int>& boats) {
@@ -487,11 +471,7 @@ int MissionRun::start_resolution(ResolutionPlan plan, const std::vector<int>& bo
   PlanRun& r = *runs_.back();
   r.mission = r.runtime->start();
   announce_conditions(run);
-  sim::TraceMissionEvent e;
-  e.kind = "plan_status";
-  e.detail = r.runtime->library().root().name;
-  e.value = 0.0;
-  record(std::move(e));
+  record_plan_status(r, 0.0);
   return run;
 }
 

@@ -112,7 +112,11 @@ class MissionRun : public sim::ControlHook, public sim::StepObserver, public Mis
   void join_due_boats();
   void handle_sim_events();
   void observe_positions();
-  void observe(int boat, const std::string& cls, std::map<std::string, spn::Value> fields);
+  // Posts an observation about `boat` to every running plan it is in (observe) or to one
+  // (observe_in).
+  void observe(int boat, const std::string& cls, const std::map<std::string, spn::Value>& fields);
+  void observe_in(int run, int boat, const std::string& cls,
+                  const std::map<std::string, spn::Value>& fields);
   void announce_conditions(int run);
   void run_recharges();
   void advance_runtimes();
@@ -124,7 +128,10 @@ class MissionRun : public sim::ControlHook, public sim::StepObserver, public Mis
                                                              const spn::OutputEvent& ev) const;
   Order order_from(int run, const spn::OutputEvent& ev) const;
   void reply_arrival(const std::optional<ArrivalReply>& reply, int boat);
-  // mission_records.cc: trace records of plans and boats.
+  static spn::InputEvent proxy_reply(const char* cls, spn::OutputId cause, spn::ProxyId proxy);
+  // mission_records.cc: trace records of plans and boats (status: 0 running, 1 completed, 2
+  // aborted).
+  void record_plan_status(const PlanRun& run, double status);
   void record_plan_state();
   void record_boat_states();
   std::vector<std::pair<std::string, int>> marking(const PlanRun& run) const;
@@ -150,7 +157,8 @@ class MissionRun : public sim::ControlHook, public sim::StepObserver, public Mis
   std::vector<char> out_of_range_;             // by boat: beyond the base station's radio
   std::vector<std::string> boat_state_;        // last recorded mission state, by boat
   std::vector<std::pair<std::string, int>> last_marking_;
-  bool announced_ = false;  // the `locations` record was written
+  bool marking_dirty_ = true;  // a runtime wrote records since the marking was last recorded
+  bool announced_ = false;     // the `locations` record was written
   std::optional<double> completed_at_s_;
   int plan_starts_ = 0;
   double control_period_s_ = 0.0;

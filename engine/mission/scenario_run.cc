@@ -12,20 +12,10 @@ ScenarioRun::ScenarioRun(const std::string& path, const RunOverrides& overrides)
   build(overrides);
 }
 
-ScenarioRun::ScenarioRun(MissionScenario scenario, const RunOverrides& overrides)
-    : scenario_(std::make_unique<MissionScenario>(std::move(scenario))) {
-  if (overrides.seed && scenario_->mission) {
-    throw std::invalid_argument(
-        "ScenarioRun: a seed override of a loaded mission must be given to the loader");
-  }
-  build(overrides);
-}
-
 ScenarioRun::~ScenarioRun() = default;
 
 void ScenarioRun::build(const RunOverrides& o) {
-  world::ScenarioSpec& s = scenario_->scenario;
-  if (o.seed) s.sim.seed = *o.seed;
+  world::ScenarioSpec& s = scenario_->scenario;  // the loader applied the seed
   if (o.duration_s) {
     if (!(*o.duration_s > 0.0)) throw std::invalid_argument("--duration must be positive");
     s.sim.duration_s = *o.duration_s;

@@ -25,7 +25,6 @@ class ScenarioRun {
   // Throws LoadError (scenario, mission, plans or boat models) and std::invalid_argument for a
   // bad override.
   explicit ScenarioRun(const std::string& path, const RunOverrides& overrides = {});
-  explicit ScenarioRun(MissionScenario scenario, const RunOverrides& overrides = {});
   ~ScenarioRun();
   ScenarioRun(const ScenarioRun&) = delete;
   ScenarioRun& operator=(const ScenarioRun&) = delete;

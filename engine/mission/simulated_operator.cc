@@ -248,10 +248,9 @@ bool SimulatedOperator::handle_pullouts() {
           std::find(executing.begin(), executing.end(), p.boat) == executing.end()) {
         continue;  // the boat is busy elsewhere in the plan: wait until it is back
       }
-      control_.set_global(
-          0, "recharge_station",
-          spn::Value::point(spn::Point{control_.nearest_recharge_station(p.boat).x(),
-                                       control_.nearest_recharge_station(p.boat).y()}));
+      const Vec2 station = control_.nearest_recharge_station(p.boat);
+      control_.set_global(0, "recharge_station",
+                          spn::Value::point(spn::Point{station.x(), station.y()}));
       spn::InputEvent ev = named("ProxyInterruptReceived", kRechargeInterrupt);
       ev.cause = offer->second;
       ev.relevant_proxies = {control_.proxy_of(0, p.boat)};
