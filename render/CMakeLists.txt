@@ -10,11 +10,11 @@ pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavformat libavcodec libavuti
 flotilla_library(render
   SOURCES gl_api.cc osmesa_context.cc egl_context.cc gl_context.cc image.cc png_io.cc font.cc
           camera.cc tessellate.cc scene_state.cc scene_geometry.cc renderer.cc shaders.cc
-          video_encoder.cc frame_schedule.cc frame_output.cc render_job.cc
+          video_encoder.cc frame_schedule.cc frame_output.cc render_job.cc trace_playback.cc
   PUBLIC_DEPS flotilla::core flotilla::fields flotilla::model flotilla::trace Threads::Threads
   PRIVATE_DEPS PkgConfig::OSMESA PkgConfig::EGL PkgConfig::FREETYPE PkgConfig::LIBPNG
                PkgConfig::LIBAV)
 
 flotilla_library(render_live
   SOURCES live_trace.cc live_frames.cc
-  PUBLIC_DEPS flotilla::render flotilla::sim)
+  PUBLIC_DEPS flotilla::render flotilla::sim flotilla::session)

@@ -1,6 +1,9 @@
 // Rendering frames as the run reaches them.
 #include "render/live_frames.h"
 
+#include "engine/core/diagnostics.h"
+#include "render/render_error.h"
+
 namespace flotilla::render {
 
 LiveFrames::LiveFrames(const sim::Simulation& sim, const RenderOptions& options,
@@ -45,6 +48,64 @@ void LiveFrames::render_due() {
     const double keep_from = schedule_.time_of(next_) - renderer_.options().trail_s;
     recorder_.drop_samples_before(keep_from);
   }
+}
+
+namespace {
+
+FrameSchedule live_schedule(const RenderJob& job, double duration_s) {
+  FrameSchedule schedule;
+  if (!job.at_s) return make_schedule(job, 0.0, duration_s);
+  if (*job.at_s > duration_s) {
+    throw RenderError("--at " + std::to_string(*job.at_s) + " s is after the end of the run (" +
+                      std::to_string(duration_s) + " s)");
+  }
+  schedule.from_s = schedule.to_s = *job.at_s;
+  return schedule;
+}
+
+}  // namespace
+
+LiveVideo::LiveVideo(const RenderJob& job, const sim::Simulation& sim) : path_(job.output_path) {
+  try {
+    const FrameSchedule schedule = live_schedule(job, sim.scenario().sim.duration_s);
+    output_ = make_frame_output(job, schedule);
+    frames_ = std::make_unique<LiveFrames>(sim, job.render, schedule, output_.get());
+  } catch (const LoadError& e) {
+    throw session::SetupError("cannot load the boat models to render", {e.what()});
+  } catch (const RenderError& e) {
+    throw session::SetupError(e.what());
+  }
+}
+
+void LiveVideo::on_step(const sim::Simulation& sim, const std::vector<sim::SimEvent>& events) {
+  try {
+    frames_->on_step(sim, events);
+  } catch (const RenderError& e) {
+    throw session::OutputError(e.what());
+  }
+}
+
+std::optional<Progress> LiveVideo::progress() const {
+  return Progress{static_cast<double>(frames_->frames_done()),
+                  static_cast<double>(frames_->frame_count())};
+}
+
+void LiveVideo::finish(const sim::Simulation& sim, const sim::EndReason& end, bool completed) {
+  try {
+    if (completed) frames_->finish(sim, end.text());
+    output_->finish();
+  } catch (const std::exception& e) {
+    throw session::OutputError(e.what());
+  }
+}
+
+std::string LiveVideo::end_note(const sim::EndReason& end) const {
+  if (end.kind != sim::EndKind::kInterrupted) return {};
+  return "video '" + path_ + "' finalised with " + std::to_string(output_->frames()) + " frames";
+}
+
+session::OutputFactory live_video(const RenderJob& job) {
+  return [job](const sim::Simulation& sim) { return std::make_unique<LiveVideo>(job, sim); };
 }
 
 }  // namespace flotilla::render

@@ -121,6 +121,14 @@ FrameSchedule make_schedule(const RenderJob& job, double start_s, double end_s) 
   return s;
 }
 
+std::unique_ptr<FrameOutput> make_frame_output(const RenderJob& job,
+                                               const FrameSchedule& schedule) {
+  if (job.kind == OutputKind::kPng) return make_png_output(job.output_path);
+  VideoSettings settings = job.video;
+  settings.comment = video_comment(schedule);
+  return make_video_output(job.output_path, settings);
+}
+
 void check_output_writable(const std::string& path) {
   const bool existed = std::filesystem::exists(path);
   std::FILE* f = std::fopen(path.c_str(), "ab");

@@ -3,9 +3,11 @@
 // bad input gives a one-line RenderError.
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <string>
 
+#include "render/frame_output.h"
 #include "render/frame_schedule.h"
 #include "render/renderer.h"
 #include "render/video_encoder.h"
@@ -53,6 +55,10 @@ void apply_quality(const std::string& name, RenderOptions* render, VideoSettings
 // The frames of a video job over a run whose records span [start_s, end_s]: --from/--to clamped
 // to the run. Throws RenderError when the range is empty.
 FrameSchedule make_schedule(const RenderJob& job, double start_s, double end_s);
+
+// Where the frames of `schedule` go: the job's PNG, or its MP4 with the time mapping as comment.
+// Throws RenderError when the file cannot be written.
+std::unique_ptr<FrameOutput> make_frame_output(const RenderJob& job, const FrameSchedule& schedule);
 
 // Makes sure `path` can be created (or overwritten) before a long export starts. Throws
 // RenderError("cannot write 'path': reason").

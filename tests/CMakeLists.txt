@@ -14,7 +14,7 @@ function(flotilla_test name)
                        PROPERTIES LABELS ${name})
 endfunction()
 
-foreach(area core spn world model fields physics sim planning mission render apps)
+foreach(area core spn world model fields physics sim planning mission session render apps)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

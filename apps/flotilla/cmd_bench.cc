@@ -1,6 +1,6 @@
 // `flotilla bench`: real-time factor and microseconds per boat-step of the full model (forces,
 // controllers, batteries) next to a bare Bullet baseline of the same bodies, in one run, for
-// 1..1000 boats in both fidelities. Cases: bench/sim/sim_cases.h (shared with sim_bench).
+// 1..1000 boats in both fidelities. Cases: engine/perf/sim_cases.h (shared with sim_bench).
 #include <algorithm>
 #include <cstdio>
 #include <fstream>
@@ -11,8 +11,8 @@
 #include <vector>
 
 #include "apps/flotilla/command_registry.h"
-#include "bench/sim/sim_cases.h"
 #include "engine/core/diagnostics.h"
+#include "engine/perf/sim_cases.h"
 
 namespace flotilla::cli {
 namespace {
@@ -24,8 +24,8 @@ struct BenchOptions {
   long min_boat_steps = 200000;
   long max_boat_steps = 4000000;
   int rounds = 5;
-  double full_hz = 1.0 / bench::kFullDt_s;
-  double planar_hz = 1.0 / bench::kPlanarDt_s;
+  double full_hz = 1.0 / perf::kFullDt_s;
+  double planar_hz = 1.0 / perf::kPlanarDt_s;
   bool no_shore = false;
   std::string clock = "wall";
   std::string csv;
@@ -86,17 +86,17 @@ CaseResult run_case(const BenchOptions& o, const std::shared_ptr<const model::Bo
   const long warm = std::max(1L, r.steps * o.rounds / 4);
   const double travel_m =
       model->control.cruise_speed_mps * static_cast<double>(warm + r.steps * o.rounds) * r.dt_s;
-  const bench::CaseSpec spec{boats, f, r.dt_s, 1.5 * travel_m + 50.0, !o.no_shore};
+  const perf::CaseSpec spec{boats, f, r.dt_s, 1.5 * travel_m + 50.0, !o.no_shore};
 
-  auto full = bench::make_full(model, spec);
-  auto bare = bench::make_bare(model, spec);
+  auto full = perf::make_full(model, spec);
+  auto bare = perf::make_bare(model, spec);
   for (long i = 0; i < warm; ++i) full->step();
   for (long i = 0; i < warm; ++i) bare->step();
   // Rounds alternate full and bare so both see the same machine load; the best round counts.
   std::vector<double> wf, wb, cf, cb;
   for (int k = 0; k < o.rounds; ++k) {
-    const bench::StepTiming f_t = bench::time_steps(r.steps, [&] { full->step(); });
-    const bench::StepTiming b_t = bench::time_steps(r.steps, [&] { bare->step(); });
+    const perf::StepTiming f_t = perf::time_steps(r.steps, [&] { full->step(); });
+    const perf::StepTiming b_t = perf::time_steps(r.steps, [&] { bare->step(); });
     wf.push_back(f_t.wall_s);
     cf.push_back(f_t.cpu_s);
     wb.push_back(b_t.wall_s);
@@ -107,7 +107,7 @@ CaseResult run_case(const BenchOptions& o, const std::shared_ptr<const model::Bo
                   *std::min_element(cf.begin(), cf.end()), median(cf)};
   r.bare = Timing{*std::min_element(wb.begin(), wb.end()), median(wb),
                   *std::min_element(cb.begin(), cb.end()), median(cb)};
-  r.full_speed_mps = bench::mean_speed_mps(*full);
+  r.full_speed_mps = perf::mean_speed_mps(*full);
   return r;
 }
 
@@ -128,7 +128,7 @@ void print_row(const CaseResult& r) {
   char dt[32];
   std::snprintf(dt, sizeof dt, "1/%.0f", 1.0 / r.dt_s);
   std::printf("%-8s %-7s %5d %6ld | %9.1fx %10.3f %5.2f | %9.1fx %10.3f | %8.2fx %4.0f%%\n",
-              bench::fidelity_name(r.fidelity), dt, r.boats, r.steps, r.rtf(r.full),
+              perf::fidelity_name(r.fidelity), dt, r.boats, r.steps, r.rtf(r.full),
               r.us_per_boat_step(r.full), r.full_speed_mps, r.rtf(r.bare),
               r.us_per_boat_step(r.bare), r.ratio(), 100.0 * r.cpu_share());
   std::fflush(stdout);
@@ -141,11 +141,11 @@ void print_targets(const std::vector<CaseResult>& results) {
     if (!worst || r.ratio() > worst->ratio()) worst = &r;
   if (worst) {
     std::printf("  full/bare per boat-step <= 2x: worst %.2fx (%s, %d boats) -> %s\n",
-                worst->ratio(), bench::fidelity_name(worst->fidelity), worst->boats,
+                worst->ratio(), perf::fidelity_name(worst->fidelity), worst->boats,
                 worst->ratio() <= 2.0 ? "met" : "MISSED");
   }
   for (const CaseResult& r : results) {
-    if (r.fidelity == world::Fidelity::kFull && r.boats == 10 && r.dt_s == bench::kFullDt_s) {
+    if (r.fidelity == world::Fidelity::kFull && r.boats == 10 && r.dt_s == perf::kFullDt_s) {
       std::printf("  10 boats full fidelity >= 300x real time: %.1fx -> %s\n", r.rtf(r.full),
                   r.rtf(r.full) >= 300.0 ? "met" : "MISSED");
     }
@@ -165,7 +165,7 @@ bool write_csv(const std::string& path, const std::vector<CaseResult>& results) 
          "bare_us_per_boat_step,full_over_bare\n";
   out.precision(6);
   for (const CaseResult& r : results) {
-    out << bench::fidelity_name(r.fidelity) << ',' << r.dt_s << ',' << r.boats << ',' << r.steps
+    out << perf::fidelity_name(r.fidelity) << ',' << r.dt_s << ',' << r.boats << ',' << r.steps
         << ',' << r.rounds << ',' << (r.cpu_clock ? "cpu" : "wall");
     for (const Timing* t : {&r.full, &r.bare}) {
       out << ',' << t->wall_s << ',' << t->median_wall_s << ',' << t->cpu_s << ','
@@ -182,10 +182,10 @@ void run_bench(const BenchOptions& o) {
   std::string model_name = "built-in default";
   try {
     if (o.model.empty()) {
-      model = bench::bench_model(model::default_boat_model());
+      model = perf::bench_model(model::default_boat_model());
     } else {
       ensure_embedded_data();
-      model = bench::bench_model(model::load_boat_model(o.model));
+      model = perf::bench_model(model::load_boat_model(o.model));
       model_name = o.model;
     }
   } catch (const LoadError& e) {

@@ -2,216 +2,41 @@
 // record it, print and export a summary. No argument runs the built-in default scenario
 // (worlds/clv_lake.yaml, a CLV mission with interrupts). Ctrl-C stops the run cleanly: the trace,
 // CSV and summary keep everything recorded so far, and a video (--video) is finalised.
-#include <unistd.h>
-
-#include <atomic>
-#include <chrono>
-#include <csignal>
-#include <cstdio>
-#include <fstream>
 #include <iostream>
-#include <optional>
 
 #include "apps/flotilla/command_registry.h"
 #include "apps/flotilla/progress_bar.h"
 #include "apps/flotilla/run_scenario.h"
-#include "engine/core/diagnostics.h"
-#include "engine/mission/mission_summary.h"
-#include "engine/mission/scenario_run.h"
-#include "engine/physics/water_world.h"
-#include "engine/sim/csv_writer.h"
-#include "engine/sim/run_summary.h"
-#include "engine/sim/simulation.h"
-#include "engine/sim/trace_writer.h"
-#include "render/frame_output.h"
+#include "engine/session/run_session.h"
 #include "render/live_frames.h"
 #include "render/render_error.h"
 
 namespace flotilla::cli {
-namespace {
-
-std::atomic<bool> g_interrupted{false};
-extern "C" void on_sigint(int /*signal*/) {
-  g_interrupted.store(true);
-}
-
-// Frames rendered during the run: the output file and the observer that renders into it.
-struct LiveVideo {
-  std::unique_ptr<render::FrameOutput> output;
-  std::unique_ptr<render::LiveFrames> frames;
-};
-
-LiveVideo start_video(const render::RenderJob& job, const sim::Simulation& simulation,
-                      double duration_s) {
-  render::FrameSchedule schedule;
-  if (job.at_s) {
-    if (*job.at_s > duration_s) {
-      throw render::RenderError("--at " + std::to_string(*job.at_s) +
-                                " s is after the end of the run (" + std::to_string(duration_s) +
-                                " s)");
-    }
-    schedule.from_s = schedule.to_s = *job.at_s;
-  } else {
-    schedule = render::make_schedule(job, 0.0, duration_s);
-  }
-  LiveVideo v;
-  if (job.kind == render::OutputKind::kPng) {
-    v.output = render::make_png_output(job.output_path);
-  } else {
-    render::VideoSettings settings = job.video;
-    settings.comment = render::video_comment(schedule);
-    v.output = render::make_video_output(job.output_path, settings);
-  }
-  v.frames = std::make_unique<render::LiveFrames>(simulation, job.render, schedule, v.output.get());
-  return v;
-}
-
-}  // namespace
 
 int run_scenario(const RunOptions& o) {
-  mission::RunOverrides overrides;
-  overrides.seed = o.seed;
-  if (o.duration_s) {
-    if (!(*o.duration_s > 0.0)) {
-      report_error("--duration must be positive");
-      return 2;
-    }
-    overrides.duration_s = o.duration_s;
-  }
+  session::RunSettings settings;
+  settings.scenario = o.scenario;
+  settings.overrides.seed = o.seed;
+  settings.overrides.duration_s = o.duration_s;
   if (!o.fidelity.empty()) {
-    overrides.fidelity = o.fidelity == "full" ? world::Fidelity::kFull : world::Fidelity::kPlanar;
+    settings.overrides.fidelity =
+        o.fidelity == "full" ? world::Fidelity::kFull : world::Fidelity::kPlanar;
   }
-  std::unique_ptr<mission::ScenarioRun> scenario_run;
-  try {
-    scenario_run = std::make_unique<mission::ScenarioRun>(o.scenario, overrides);
-  } catch (const LoadError& e) {
-    std::cerr << e.what() << "\n";
-    report_error("cannot load scenario '" + o.scenario + "'");
-    return 2;
+  settings.trace_path = o.trace_path;
+  settings.csv_path = o.csv_path;
+  settings.summary_path = o.summary_path;
+  if (o.video) settings.outputs.push_back(render::live_video(*o.video));
+  settings.stop_when_outputs_done = o.stop_when_rendered;
+  session::RunResult result;
+  {
+    TerminalJob job(!o.quiet, o.video ? "rendering" : "simulating",
+                    o.video ? " frames/s" : "x real time");
+    result = session::run_session(std::move(settings), job.control());
   }
-  for (const Diagnostic& w : scenario_run->scenario().scenario.warnings) {
-    std::cerr << w.format() << "\n";
+  if (!o.quiet && o.print_summary && !result.summary_text.empty()) {
+    std::cout << result.summary_text << std::flush;
   }
-  sim::Simulation& simulation = scenario_run->simulation();
-  const world::ScenarioSpec& scenario = simulation.scenario();
-  std::unique_ptr<sim::TraceWriter> trace;
-  std::unique_ptr<sim::CsvWriter> csv;
-  try {
-    if (!o.trace_path.empty()) trace = std::make_unique<sim::TraceWriter>(o.trace_path, simulation);
-    if (!o.csv_path.empty()) csv = std::make_unique<sim::CsvWriter>(o.csv_path, simulation);
-  } catch (const std::exception& e) {
-    report_error(e.what());
-    return 2;
-  }
-  if (!o.summary_path.empty()) {
-    std::ofstream probe(o.summary_path, std::ios::app);
-    if (!probe) {
-      report_error("cannot write summary file '" + o.summary_path + "'");
-      return 2;
-    }
-  }
-  sim::EventCounter counter;
-  simulation.add_observer(&counter);
-  if (trace) simulation.add_observer(trace.get());
-  if (csv) simulation.add_observer(csv.get());
-  LiveVideo video;
-  if (o.video) {
-    try {
-      video = start_video(*o.video, simulation, scenario.sim.duration_s);
-    } catch (const LoadError& e) {
-      std::cerr << e.what() << "\n";
-      report_error("cannot load the boat models to render");
-      return 2;
-    } catch (const render::RenderError& e) {
-      report_error(e.what());
-      return 2;
-    }
-    simulation.add_observer(video.frames.get());
-  }
-
-  g_interrupted.store(false);
-  auto previous = std::signal(SIGINT, on_sigint);
-  const bool show_progress = !o.quiet && isatty(STDERR_FILENO);
-  ProgressBar bar(show_progress, video.frames ? "rendering" : "simulating",
-                  video.frames ? " frames/s" : "x real time");
-  const auto start = std::chrono::steady_clock::now();
-  std::string reason = "duration";
-  int code = 0;
-  try {
-    while (!scenario_run->finished()) {
-      if (g_interrupted.load()) {
-        reason = "interrupted";
-        code = 130;
-        break;
-      }
-      simulation.step();
-      if (video.frames && o.stop_when_rendered && video.frames->done()) break;
-      if ((simulation.tick() & 0xff) == 0) {
-        if (video.frames) {
-          bar.update(static_cast<double>(video.frames->frames_done()),
-                     static_cast<double>(video.frames->frame_count()));
-        } else {
-          bar.update(simulation.time_s(), scenario.sim.duration_s);
-        }
-      }
-    }
-    if (code == 0) reason = scenario_run->end_reason();
-  } catch (const physics::PhysicsError& e) {
-    reason = std::string("error: ") + e.what();
-    report_error(e.what());
-    code = 3;
-  } catch (const render::RenderError& e) {
-    reason = std::string("error: ") + e.what();
-    report_error(e.what());
-    code = 2;
-  }
-  const double wall_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  bar.finish();
-  std::signal(SIGINT, previous);
-
-  try {
-    if (trace) trace->finish(simulation, reason);
-    if (csv) csv->finish(simulation);
-  } catch (const std::exception& e) {
-    report_error(e.what());
-    if (code == 0) code = 2;
-  }
-  if (video.frames) {
-    // Frames still due are rendered only after a normal end; an interrupted video is closed as it
-    // is, and plays up to its last frame.
-    try {
-      if (code == 0) video.frames->finish(simulation, reason);
-      video.output->finish();
-    } catch (const std::exception& e) {
-      report_error(e.what());
-      if (code == 0) code = 2;
-    }
-    if (code == 130) {
-      report_error("video '" + o.video->output_path + "' finalised with " +
-                   std::to_string(video.output->frames()) + " frames");
-    }
-  }
-  const sim::RunSummary summary = sim::summarize(simulation, wall_s, reason, counter.counts());
-  std::optional<mission::MissionStats> mission_stats;
-  if (const mission::MissionRun* m = scenario_run->mission()) mission_stats = m->stats();
-  if (!o.summary_path.empty()) {
-    std::ofstream out(o.summary_path, std::ios::trunc);
-    const std::string json = sim::summary_json(summary);
-    out << (mission_stats ? mission::add_mission_summary(json, *mission_stats) : json);
-    if (!out) {
-      report_error("writing summary file '" + o.summary_path + "' failed");
-      if (code == 0) code = 2;
-    }
-  }
-  if (!o.quiet && o.print_summary) {
-    std::cout << sim::summary_text(summary);
-    if (mission_stats) std::cout << mission::mission_summary_text(*mission_stats);
-    std::cout << std::flush;
-  }
-  if (code == 130)
-    report_error("interrupted at t=" + std::to_string(simulation.time_s()) + " s; outputs kept");
-  return code;
+  return result.exit_status;
 }
 
 namespace {

@@ -1,8 +1,13 @@
-// Progress bar drawing.
+// Progress bar drawing; the terminal side of a job.
 #include "apps/flotilla/progress_bar.h"
+
+#include <unistd.h>
 
 #include <algorithm>
 #include <cstdio>
+#include <iostream>
+
+#include "apps/flotilla/command_registry.h"
 
 namespace flotilla::cli {
 
@@ -37,6 +42,22 @@ void ProgressBar::finish() {
     std::fprintf(stderr, "\r%*s\r", 90, "");
     std::fflush(stderr);
   }
+  drawn_ = false;
+}
+
+TerminalJob::TerminalJob(bool show_progress, std::string label, std::string rate_unit)
+    : sigint_(stop_),
+      bar_(show_progress && isatty(STDERR_FILENO), std::move(label), std::move(rate_unit)) {
+  control_.stop = &stop_;
+  control_.progress = [this](const Progress& p) { bar_.update(p.done, p.total); };
+  control_.report = [this](MessageKind kind, const std::string& text) {
+    bar_.finish();
+    if (kind == MessageKind::kDiagnostic) {
+      std::cerr << text << "\n";
+    } else {
+      report_error(text);
+    }
+  };
 }
 
 }  // namespace flotilla::cli

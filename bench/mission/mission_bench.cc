@@ -1,11 +1,12 @@
 // Wall time of whole mission runs: load the scenario (world, plans, random locations), build the
 // loop and the mission layer, and simulate until the plan completes. Reported, never asserted
-// (docs/benchmarks.md). Counters: simulated seconds per run and the real-time factor.
+// (docs/benchmarks.md). Counters: simulated seconds per run and the real-time factor. Each run is a
+// session::RunSession, as `flotilla run` makes it (event counts and the summary included).
 #include <benchmark/benchmark.h>
 
 #include <string>
 
-#include "engine/mission/scenario_run.h"
+#include "engine/session/run_session.h"
 
 namespace flotilla::mission {
 namespace {
@@ -18,10 +19,13 @@ void run_scenario(benchmark::State& state, const std::string& path, RunOverrides
   std::uint64_t seed = 1;
   for (auto _ : state) {
     overrides.seed = seed++;  // a table varies the seed: so does the benchmark
-    ScenarioRun run(path, overrides);
-    run.run_to_end();
-    sim_s += run.simulation().time_s();
-    completed += run.mission()->plan_completed() ? 1 : 0;
+    session::RunSettings settings;
+    settings.scenario = path;
+    settings.overrides = overrides;
+    session::RunSession run(settings);
+    const session::RunResult& r = run.run();
+    sim_s += r.summary.at("sim_time_s").get<double>();
+    completed += r.summary.at("mission").at("plan_completed").get<bool>() ? 1 : 0;
   }
   state.counters["sim_s_per_run"] =
       benchmark::Counter(sim_s / static_cast<double>(state.iterations()));

@@ -6,7 +6,7 @@
 
 #include <memory>
 
-#include "bench/sim/sim_cases.h"
+#include "engine/perf/sim_cases.h"
 
 namespace {
 
@@ -20,27 +20,27 @@ Fidelity fidelity_arg(const benchmark::State& state) {
 }
 
 std::shared_ptr<const flotilla::model::BoatModel> bench_model() {
-  static const auto m = flotilla::bench::bench_model(flotilla::model::default_boat_model());
+  static const auto m = flotilla::perf::bench_model(flotilla::model::default_boat_model());
   return m;
 }
 
 void set_counters(benchmark::State& state, int boats, Fidelity f) {
-  const double dt = flotilla::bench::default_dt_for(f);
+  const double dt = flotilla::perf::default_dt_for(f);
   const double iters = static_cast<double>(state.iterations());
   // Rate counters divide by wall time: sim seconds per second = real-time factor.
   state.counters["real_time_factor"] = benchmark::Counter(iters * dt, benchmark::Counter::kIsRate);
   state.counters["us_per_boat_step"] = benchmark::Counter(
       iters * boats * 1e-6, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
-  state.SetLabel(flotilla::bench::fidelity_name(f));
+  state.SetLabel(flotilla::perf::fidelity_name(f));
 }
 
 void BM_FullModel(benchmark::State& state) {
   const int boats = static_cast<int>(state.range(0));
   const Fidelity f = fidelity_arg(state);
-  auto sim = flotilla::bench::make_full(bench_model(),
-                                        flotilla::bench::make_case(boats, f, kPathLength_m));
+  auto sim =
+      flotilla::perf::make_full(bench_model(), flotilla::perf::make_case(boats, f, kPathLength_m));
   const long warm =
-      static_cast<long>(1.0 / flotilla::bench::default_dt_for(f));  // 1 s: boats get going
+      static_cast<long>(1.0 / flotilla::perf::default_dt_for(f));  // 1 s: boats get going
   for (long i = 0; i < warm; ++i) sim->step();
   for (auto _ : state) sim->step();
   set_counters(state, boats, f);
@@ -49,9 +49,9 @@ void BM_FullModel(benchmark::State& state) {
 void BM_Bare(benchmark::State& state) {
   const int boats = static_cast<int>(state.range(0));
   const Fidelity f = fidelity_arg(state);
-  auto bare = flotilla::bench::make_bare(bench_model(),
-                                         flotilla::bench::make_case(boats, f, kPathLength_m));
-  const long warm = static_cast<long>(1.0 / flotilla::bench::default_dt_for(f));
+  auto bare =
+      flotilla::perf::make_bare(bench_model(), flotilla::perf::make_case(boats, f, kPathLength_m));
+  const long warm = static_cast<long>(1.0 / flotilla::perf::default_dt_for(f));
   for (long i = 0; i < warm; ++i) bare->step();
   for (auto _ : state) bare->step();
   set_counters(state, boats, f);

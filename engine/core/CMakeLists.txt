@@ -1,4 +1,5 @@
-# engine/core: errors with source locations, strict YAML reading, RNG streams, files, geometry.
+# engine/core: errors with source locations, strict YAML reading, RNG streams, files, geometry,
+# job control (stop flag, SIGINT, progress, exit statuses).
 flotilla_library(core
-  SOURCES diagnostics.cc rng.cc file_io.cc yaml_reader.cc geometry.cc
+  SOURCES diagnostics.cc rng.cc file_io.cc yaml_reader.cc geometry.cc run_control.cc
   PUBLIC_DEPS Eigen3::Eigen yaml-cpp)

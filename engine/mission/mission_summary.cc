@@ -2,11 +2,10 @@
 #include "engine/mission/mission_summary.h"
 
 #include <cstdio>
-#include <nlohmann/json.hpp>
 
 namespace flotilla::mission {
 
-std::string add_mission_summary(const std::string& run_json, const MissionStats& s) {
+nlohmann::ordered_json mission_summary_to_json(const MissionStats& s) {
   nlohmann::ordered_json boats = nlohmann::ordered_json::array();
   for (const BoatMissionStats& b : s.boats) {
     boats.push_back({{"name", b.name},
@@ -18,22 +17,19 @@ std::string add_mission_summary(const std::string& run_json, const MissionStats&
   for (const auto& [place, tokens] : s.final_marking) marking[place] = tokens;
   nlohmann::ordered_json clicks = nlohmann::ordered_json::object();
   for (const auto& [action, n] : s.clicks_by_action) clicks[action] = n;
-  nlohmann::ordered_json m = {{"plan", s.plan},
-                              {"execution", s.execution},
-                              {"plan_completed", s.plan_completed},
-                              {"completion_time_s", s.completion_time_s},
-                              {"locations", s.locations},
-                              {"locations_visited", s.locations_visited},
-                              {"operator_clicks", s.operator_clicks},
-                              {"clicks_by_action", clicks},
-                              {"recharges", s.recharges},
-                              {"alarms", s.alarms},
-                              {"plan_starts", s.plan_starts},
-                              {"boats", boats},
-                              {"final_marking", marking}};
-  nlohmann::ordered_json j = nlohmann::ordered_json::parse(run_json);
-  j["mission"] = m;
-  return j.dump(2) + "\n";
+  return {{"plan", s.plan},
+          {"execution", s.execution},
+          {"plan_completed", s.plan_completed},
+          {"completion_time_s", s.completion_time_s},
+          {"locations", s.locations},
+          {"locations_visited", s.locations_visited},
+          {"operator_clicks", s.operator_clicks},
+          {"clicks_by_action", clicks},
+          {"recharges", s.recharges},
+          {"alarms", s.alarms},
+          {"plan_starts", s.plan_starts},
+          {"boats", boats},
+          {"final_marking", marking}};
 }
 
 std::string mission_summary_text(const MissionStats& s) {

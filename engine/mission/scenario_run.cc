@@ -33,18 +33,18 @@ bool ScenarioRun::finished() const {
   return mission_ && mission_->plan_completed() && scenario_->mission->end_when_complete;
 }
 
-std::string ScenarioRun::run_to_end() {
+sim::EndReason ScenarioRun::run_to_end() {
   while (!finished()) sim_->step();
   return end_reason();
 }
 
-std::string ScenarioRun::end_reason() const {
+sim::EndReason ScenarioRun::end_reason() const {
   if (mission_ && mission_->plan_completed() && scenario_->mission->end_when_complete &&
       sim_->tick() < sim_->duration_ticks()) {
-    return "plan_completed";
+    return {sim::EndKind::kPlanCompleted};
   }
-  if (sim_->tick() < sim_->duration_ticks()) return "idle";
-  return "duration";
+  if (sim_->tick() < sim_->duration_ticks()) return {sim::EndKind::kIdle};
+  return {sim::EndKind::kDuration};
 }
 
 }  // namespace flotilla::mission

@@ -10,6 +10,7 @@
 
 #include "engine/mission/mission_loader.h"
 #include "engine/mission/mission_run.h"
+#include "engine/sim/end_reason.h"
 #include "engine/sim/simulation.h"
 
 namespace flotilla::mission {
@@ -41,10 +42,11 @@ class ScenarioRun {
   // mission ends with it (end_when_complete).
   bool finished() const;
   void step() { sim_->step(); }
-  // Steps until finished(); returns the end reason (see end_reason()).
-  std::string run_to_end();
-  // "plan_completed", "idle" or "duration" (for a run that finished).
-  std::string end_reason() const;
+  // Steps until finished(); returns the end reason (see end_reason()). Nothing is recorded: a run
+  // with outputs, a stop request or a summary is a session::RunSession.
+  sim::EndReason run_to_end();
+  // kPlanCompleted, kIdle or kDuration (for a run that finished).
+  sim::EndReason end_reason() const;
 
  private:
   void build(const RunOverrides& overrides);

@@ -9,4 +9,4 @@ flotilla_library(sim
   SOURCES battery.cc boat_controller.cc simulation.cc trace_writer.cc csv_writer.cc run_summary.cc
           scenario_setup.cc
   PUBLIC_DEPS flotilla::core flotilla::fields flotilla::model flotilla::physics flotilla::trace
-  PRIVATE_DEPS nlohmann_json::nlohmann_json)
+              nlohmann_json::nlohmann_json)

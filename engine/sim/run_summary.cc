@@ -2,7 +2,6 @@
 #include "engine/sim/run_summary.h"
 
 #include <cstdio>
-#include <nlohmann/json.hpp>
 
 namespace flotilla::sim {
 
@@ -32,7 +31,7 @@ RunSummary summarize(const Simulation& sim, double wall_time_s, const std::strin
   return s;
 }
 
-std::string summary_json(const RunSummary& s) {
+nlohmann::json summary_to_json(const RunSummary& s) {
   nlohmann::json boats = nlohmann::json::array();
   for (const auto& b : s.boats) {
     boats.push_back({{"name", b.name},
@@ -55,7 +54,11 @@ std::string summary_json(const RunSummary& s) {
                       {"end_reason", s.end_reason},
                       {"boats", boats},
                       {"events", s.event_counts}};
-  return j.dump(2) + "\n";
+  return j;
+}
+
+std::string summary_json(const RunSummary& s) {
+  return summary_to_json(s).dump(2) + "\n";
 }
 
 std::string summary_text(const RunSummary& s) {

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <map>
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "engine/sim/simulation.h"
@@ -45,7 +46,10 @@ class EventCounter : public StepObserver {
 
 RunSummary summarize(const Simulation& sim, double wall_time_s, const std::string& end_reason,
                      const std::map<std::string, int>& event_counts);
-std::string summary_json(const RunSummary& s);  // pretty-printed JSON
+// The summary as JSON (keys sorted, as --summary has always written them); a mission run's
+// session adds a "mission" object (mission::mission_summary_to_json).
+nlohmann::json summary_to_json(const RunSummary& s);
+std::string summary_json(const RunSummary& s);  // summary_to_json, pretty-printed
 std::string summary_text(const RunSummary& s);  // a few lines for the terminal
 
 }  // namespace flotilla::sim

@@ -7,9 +7,7 @@
 #include <memory>
 #include <sstream>
 
-#include "engine/mission/mission_summary.h"
-#include "engine/sim/run_summary.h"
-#include "engine/sim/trace_writer.h"
+#include "engine/session/run_session.h"
 #include "tests/mission/mission_test_util.h"
 
 namespace flotilla::mission {
@@ -24,25 +22,21 @@ struct Outcome {
 };
 
 Outcome run_once(const std::filesystem::path& trace_path, std::uint64_t seed) {
-  RunOverrides o;
-  o.seed = seed;
-  ScenarioRun run(data_path("lake_incidents.yaml"), o);
-  auto trace = std::make_unique<sim::TraceWriter>(trace_path.string(), run.simulation());
-  sim::EventCounter counter;
-  run.add_observer(trace.get());
-  run.add_observer(&counter);
-  const std::string reason = run.run_to_end();
-  trace->finish(run.simulation(), reason);
-  trace.reset();  // closed: everything is on disk
+  session::RunSettings settings;
+  settings.scenario = data_path("lake_incidents.yaml");
+  settings.overrides.seed = seed;
+  settings.trace_path = trace_path.string();
+  session::RunSession session(settings);
+  nlohmann::ordered_json summary = session.run().summary;
+  summary.erase("wall_time_s");  // the only figures that are not the run's
+  summary.erase("real_time_factor");
   Outcome out;
-  out.summary = add_mission_summary(
-      sim::summary_json(sim::summarize(run.simulation(), 0.0, reason, counter.counts())),
-      run.mission()->stats());
+  out.summary = summary.dump(2);
   std::ifstream in(trace_path, std::ios::binary);
   std::stringstream ss;
   ss << in.rdbuf();
   out.trace = ss.str();
-  out.hash = run.simulation().state_hash();
+  out.hash = session.simulation().state_hash();
   return out;
 }
 

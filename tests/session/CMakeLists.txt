@@ -1,0 +1,4 @@
+# Session: one run with its outputs, stop request, end reasons, exit statuses and summary.
+flotilla_test(session_tests
+  SOURCES run_session_test.cc
+  DEPS flotilla::session nlohmann_json::nlohmann_json)
