@@ -1,6 +1,6 @@
 // One run of a scenario file, with or without a mission: loads it (overrides applied), builds the
 // Simulation and, when the scenario has a `mission:` section, the MissionRun that drives it. The
-// CLI, the tests and the benchmarks all run scenarios through this.
+// CLI, the tests and the benchmarks run it through session::RunSession, which adds the outputs.
 #pragma once
 
 #include <cstdint>

@@ -2,7 +2,7 @@
 # frames equal to trace frames, option errors; and the `flotilla render` command end to end.
 flotilla_test(render_tests
   SOURCES sanitizer_options.cc render_fixtures.cc golden_test.cc scene_state_test.cc camera_test.cc video_test.cc
-          live_vs_trace_test.cc job_errors_test.cc
+          live_vs_trace_test.cc job_errors_test.cc session_video_test.cc
   DEPS flotilla::render_live flotilla::world)
 target_compile_definitions(render_tests PRIVATE
   FLOTILLA_RENDER_ARTIFACTS="${CMAKE_CURRENT_BINARY_DIR}/artifacts")
