@@ -14,6 +14,8 @@ function(flotilla_test name)
                        PROPERTIES LABELS ${name})
 endfunction()
 
+add_subdirectory(support)
+
 foreach(area core spn world model fields physics sim planning mission render apps)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})

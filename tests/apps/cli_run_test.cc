@@ -1,62 +1,33 @@
 // `flotilla run` end to end: the default scenario, outputs, errors with file:line:col, exit codes,
 // Ctrl-C keeping what was recorded, determinism from the command line.
-#include <fcntl.h>
 #include <gtest/gtest.h>
-#include <signal.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <chrono>
-#include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
-#include <random>
-#include <thread>
 
 #include "engine/core/file_io.h"
 #include "engine/sim/trace_reader.h"
+#include "tests/support/cli.h"
 
 namespace flotilla {
 namespace {
 
-namespace fs = std::filesystem;
-
-struct Result {
-  int code = -1;
-  std::string out, err;
-};
-
-// Runs the flotilla binary with `args` (a shell-quoted string), capturing stdout and stderr.
-Result run_cli(const std::string& args, const fs::path& dir) {
-  const fs::path out = dir / "stdout.txt", err = dir / "stderr.txt";
-  const std::string cmd = std::string("'") + FLOTILLA_BINARY + "' " + args + " >'" + out.string() +
-                          "' 2>'" + err.string() + "' </dev/null";
-  const int status = std::system(cmd.c_str());
-  Result r;
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = read_file(out.string()).value_or("");
-  r.err = read_file(err.string()).value_or("");
-  return r;
-}
+using test_support::CliResult;
 
 class Cli : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("flotilla-cli-" + std::to_string(std::random_device{}()));
-    fs::create_directories(dir_);
+  // Runs the flotilla binary with `args` (a shell-quoted string) in the temporary folder.
+  CliResult run_cli(const std::string& args) const {
+    return test_support::run_flotilla(args, dir_);
   }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string path(const std::string& name) const { return (dir_ / name).string(); }
-  void write(const std::string& name, const std::string& text) const {
-    std::ofstream(dir_ / name) << text;
-  }
-  fs::path dir_;
+  std::string path(const std::string& name) const { return dir_.file(name); }
+  void write(const std::string& name, const std::string& text) const { dir_.write(name, text); }
+  test_support::TempDir dir_{"flotilla-cli"};
 };
 
 TEST_F(Cli, DefaultScenarioRunsAndWritesEveryOutput) {
-  const Result r = run_cli("run --duration 30 --trace '" + path("run.trace") + "' --csv '" +
-                               path("run.csv") + "' --summary '" + path("summary.json") + "'",
-                           dir_);
+  const CliResult r = run_cli("run --duration 30 --trace '" + path("run.trace") + "' --csv '" +
+                              path("run.csv") + "' --summary '" + path("summary.json") + "'");
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.out.find("scenario clv_lake"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("mission clv_interrupts (interrupt): not completed"), std::string::npos)
@@ -78,7 +49,7 @@ TEST_F(Cli, DefaultScenarioRunsAndWritesEveryOutput) {
 // The default scenario is the thesis' CLV mission with interrupts: run to its end, its summary
 // holds the mission's figures (issue 4).
 TEST_F(Cli, DefaultMissionCompletesWithItsFigures) {
-  const Result r = run_cli("run -q --summary '" + path("summary.json") + "'", dir_);
+  const CliResult r = run_cli("run -q --summary '" + path("summary.json") + "'");
   ASSERT_EQ(r.code, 0) << r.err;
   const auto j = nlohmann::json::parse(read_file(path("summary.json")).value());
   EXPECT_EQ(j.at("end_reason"), "plan_completed");
@@ -111,7 +82,7 @@ TEST_F(Cli, MalformedScenarioIsAFileLineColumnError) {
         "format: flotilla-scenario/1\n"
         "name: bad\n"
         "wrold: {}\n");
-  const Result r = run_cli("run '" + path("bad.yaml") + "'", dir_);
+  const CliResult r = run_cli("run '" + path("bad.yaml") + "'");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find(path("bad.yaml") + ":3:1: error: unknown key 'wrold'"), std::string::npos)
       << r.err;
@@ -120,7 +91,7 @@ TEST_F(Cli, MalformedScenarioIsAFileLineColumnError) {
 }
 
 TEST_F(Cli, MissingScenarioFile) {
-  const Result r = run_cli("run '" + path("nope.yaml") + "'", dir_);
+  const CliResult r = run_cli("run '" + path("nope.yaml") + "'");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find(path("nope.yaml") + ": error: cannot read scenario file"), std::string::npos)
       << r.err;
@@ -129,10 +100,12 @@ TEST_F(Cli, MissingScenarioFile) {
 TEST_F(Cli, MissionErrorIsAFileLineColumnError) {
   write("m.yaml",
         "format: flotilla-scenario/1\n"
-        "include: " + std::string(FLOTILLA_SOURCE_DIR) + "/worlds/clv_lake.yaml\n"
-        "mission:\n"
-        "  execution: sometimes\n");
-  const Result r = run_cli("run '" + path("m.yaml") + "'", dir_);
+        "include: " +
+            std::string(FLOTILLA_SOURCE_DIR) +
+            "/worlds/clv_lake.yaml\n"
+            "mission:\n"
+            "  execution: sometimes\n");
+  const CliResult r = run_cli("run '" + path("m.yaml") + "'");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find(path("m.yaml") +
                        ":4:14: error: mission.execution: unknown execution model 'sometimes'"),
@@ -142,11 +115,11 @@ TEST_F(Cli, MissionErrorIsAFileLineColumnError) {
 }
 
 TEST_F(Cli, BadOptionValues) {
-  EXPECT_NE(run_cli("run --fidelity medium", dir_).code, 0);
-  const Result r = run_cli("run --duration -5", dir_);
+  EXPECT_NE(run_cli("run --fidelity medium").code, 0);
+  const CliResult r = run_cli("run --duration -5");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("--duration must be positive"), std::string::npos) << r.err;
-  const Result w = run_cli("run --duration 1 --trace /nonexistent-dir/x.trace", dir_);
+  const CliResult w = run_cli("run --duration 1 --trace /nonexistent-dir/x.trace");
   EXPECT_EQ(w.code, 2);
   EXPECT_NE(w.err.find("cannot write trace file '/nonexistent-dir/x.trace'"), std::string::npos)
       << w.err;
@@ -154,18 +127,15 @@ TEST_F(Cli, BadOptionValues) {
 
 TEST_F(Cli, SameSeedSameTraceBytesDifferentSeedDifferent) {
   ASSERT_EQ(
-      run_cli("run -q --duration 20 --fidelity planar --seed 5 --trace '" + path("a.trace") + "'",
-              dir_)
+      run_cli("run -q --duration 20 --fidelity planar --seed 5 --trace '" + path("a.trace") + "'")
           .code,
       0);
   ASSERT_EQ(
-      run_cli("run -q --duration 20 --fidelity planar --seed 5 --trace '" + path("b.trace") + "'",
-              dir_)
+      run_cli("run -q --duration 20 --fidelity planar --seed 5 --trace '" + path("b.trace") + "'")
           .code,
       0);
   ASSERT_EQ(
-      run_cli("run -q --duration 20 --fidelity planar --seed 6 --trace '" + path("c.trace") + "'",
-              dir_)
+      run_cli("run -q --duration 20 --fidelity planar --seed 6 --trace '" + path("c.trace") + "'")
           .code,
       0);
   const std::string a = read_file(path("a.trace")).value();
@@ -175,25 +145,11 @@ TEST_F(Cli, SameSeedSameTraceBytesDifferentSeedDifferent) {
 
 TEST_F(Cli, CtrlCKeepsTheTraceAndSummary) {
   const std::string trace = path("long.trace"), summary = path("long.json");
-  const pid_t pid = fork();
-  ASSERT_GE(pid, 0);
-  if (pid == 0) {
-    const int null = ::open("/dev/null", O_WRONLY);
-    dup2(null, STDOUT_FILENO);
-    dup2(null, STDERR_FILENO);
-    execl(FLOTILLA_BINARY, FLOTILLA_BINARY, "run", "--duration", "100000", "--trace", trace.c_str(),
-          "--summary", summary.c_str(), static_cast<char*>(nullptr));
-    _exit(127);
-  }
-  // Wait until the run has recorded a few samples, then interrupt it as Ctrl-C would.
-  for (int i = 0; i < 200 && read_file(trace).value_or("").size() < 20000; ++i) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(25));
-  }
-  kill(pid, SIGINT);
-  int status = 0;
-  waitpid(pid, &status, 0);
-  ASSERT_TRUE(WIFEXITED(status));
-  EXPECT_EQ(WEXITSTATUS(status), 130);
+  // Interrupted as Ctrl-C would, once the run has recorded a few samples.
+  ASSERT_EQ(test_support::interrupt_flotilla(
+                {"run", "--duration", "100000", "--trace", trace, "--summary", summary},
+                test_support::file_reaches(trace, 20000), std::chrono::milliseconds(200 * 25)),
+            130);
   const sim::Trace t = sim::read_trace(trace);
   ASSERT_TRUE(t.end.has_value());
   EXPECT_EQ(t.end->reason, "interrupted");
@@ -204,10 +160,10 @@ TEST_F(Cli, CtrlCKeepsTheTraceAndSummary) {
 }
 
 TEST_F(Cli, HelpListsTheCommands) {
-  const Result r = run_cli("--help", dir_);
+  const CliResult r = run_cli("--help");
   EXPECT_EQ(r.code, 0);
   for (const char* cmd : {"run", "plan"}) EXPECT_NE(r.out.find(cmd), std::string::npos) << cmd;
-  EXPECT_EQ(run_cli("run --help", dir_).code, 0);
+  EXPECT_EQ(run_cli("run --help").code, 0);
 }
 
 }  // namespace

@@ -5,4 +5,4 @@ flotilla_test(mission_tests
           mission_standard_test.cc station_keep_test.cc mission_determinism_test.cc
           mission_loader_error_test.cc boat_proxy_test.cc operator_schedule_test.cc
           mission_observation_test.cc mission_reassign_test.cc
-  DEPS flotilla::mission nlohmann_json::nlohmann_json)
+  DEPS flotilla::mission flotilla::test_support nlohmann_json::nlohmann_json)

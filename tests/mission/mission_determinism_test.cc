@@ -1,6 +1,5 @@
 // Issue 4, test 6: the same scenario and seed give the same summary and a byte-identical trace.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -11,6 +10,7 @@
 #include "engine/sim/run_summary.h"
 #include "engine/sim/trace_writer.h"
 #include "tests/mission/mission_test_util.h"
+#include "tests/support/temp_dir.h"
 
 namespace flotilla::mission {
 namespace {
@@ -47,11 +47,9 @@ Outcome run_once(const std::filesystem::path& trace_path, std::uint64_t seed) {
 }
 
 TEST(MissionDeterminism, SameSeedSameSummaryAndTrace) {
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("flotilla-mission-det-" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  const Outcome a = run_once(dir / "a.trace", 11);
-  const Outcome b = run_once(dir / "b.trace", 11);
+  const test_support::TempDir dir("flotilla-mission-det");
+  const Outcome a = run_once(dir.file("a.trace"), 11);
+  const Outcome b = run_once(dir.file("b.trace"), 11);
   EXPECT_EQ(a.hash, b.hash);
   EXPECT_EQ(a.summary, b.summary);
   ASSERT_FALSE(a.trace.empty());
@@ -59,9 +57,8 @@ TEST(MissionDeterminism, SameSeedSameSummaryAndTrace) {
   EXPECT_NE(a.trace.find("\"type\":\"mission\""), std::string::npos);
   EXPECT_NE(a.trace.find("trigger_interrupt:manned_boat"), std::string::npos);
   // Another seed: other locations, another run.
-  const Outcome c = run_once(dir / "c.trace", 12);
+  const Outcome c = run_once(dir.file("c.trace"), 12);
   EXPECT_NE(a.summary, c.summary);
-  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

@@ -1,13 +1,10 @@
 // Errors of a scenario's `mission:` section: each reported as `path:line:col: error: ...` with a
 // non-zero exit in the CLI, never a crash. One test per message.
 #include <gtest/gtest.h>
-#include <unistd.h>
-
-#include <filesystem>
-#include <fstream>
 
 #include "engine/core/diagnostics.h"
 #include "engine/mission/mission_loader.h"
+#include "tests/support/temp_dir.h"
 
 namespace flotilla::mission {
 namespace {
@@ -16,15 +13,6 @@ const std::string kRoot = std::string(FLOTILLA_SOURCE_DIR);
 
 class MissionLoaderError : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = std::filesystem::temp_directory_path() /
-           ("flotilla-mission-err-" + std::to_string(::getpid()) + "-" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    std::filesystem::create_directories(dir_);
-    path_ = (dir_ / "s.yaml").string();
-  }
-  void TearDown() override { std::filesystem::remove_all(dir_); }
-
   // Lines 1-9: a square lake with an assembly point, a dock and an area, one boat; the mission
   // section starts on line 10 (`mission:`), its first key on line 11.
   std::string errors(const std::string& mission) const {
@@ -42,7 +30,7 @@ class MissionLoaderError : public ::testing::Test {
         "sim: {fidelity: planar}\n"
         "mission:\n" +
         mission;
-    std::ofstream(path_) << text;
+    dir_.write("s.yaml", text);
     try {
       load_mission_scenario(path_);
     } catch (const LoadError& e) {
@@ -55,8 +43,8 @@ class MissionLoaderError : public ::testing::Test {
   }
   std::string plan() const { return "  plan: " + kRoot + "/plans/clv_interrupts.yaml\n"; }
 
-  std::filesystem::path dir_;
-  std::string path_;
+  test_support::TempDir dir_{"flotilla-mission-err"};
+  std::string path_ = dir_.file("s.yaml");
 };
 
 TEST_F(MissionLoaderError, ValidMissionLoads) {
@@ -136,9 +124,9 @@ TEST_F(MissionLoaderError, UnknownKey) {
 }
 
 TEST_F(MissionLoaderError, PlanErrorsArePlanFileErrors) {
-  std::ofstream(dir_ / "bad.yaml") << "flotilla_plan: 1\nname: bad\nplaces: []\n";
+  dir_.write("bad.yaml", "flotilla_plan: 1\nname: bad\nplaces: []\n");
   const std::string e = errors("  plan: bad.yaml\n");
-  EXPECT_NE(e.find((dir_ / "bad.yaml").string() + ":"), std::string::npos) << e;
+  EXPECT_NE(e.find(dir_.file("bad.yaml") + ":"), std::string::npos) << e;
 }
 
 }  // namespace

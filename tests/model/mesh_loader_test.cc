@@ -49,7 +49,7 @@ const char* kTriangleGltf = R"({
 })";
 
 TEST(MeshLoader, GltfIsRotatedFromYUpToZUp) {
-  const std::string path = testing::add_file("mesh/triangle.gltf", kTriangleGltf);
+  const std::string path = testing::add_builtin_file("mesh/triangle.gltf", kTriangleGltf);
   const TriangleMesh m = load_ok(path);
   ASSERT_EQ(m.indices.size(), 3u);
   ASSERT_EQ(m.vertices.size(), 3u);
@@ -66,7 +66,7 @@ TEST(MeshLoader, GltfIsRotatedFromYUpToZUp) {
 
 TEST(MeshLoader, ObjKeepsItsAxes) {
   const std::string path =
-      testing::add_file("mesh/triangle.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+      testing::add_builtin_file("mesh/triangle.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
   const TriangleMesh m = load_ok(path);
   ASSERT_EQ(m.indices.size(), 3u);
   EXPECT_TRUE(m.vertices[m.indices[2]].isApprox(Eigen::Vector3f(0, 1, 0)));
@@ -101,7 +101,7 @@ const char* kTriangleDae = R"(<?xml version="1.0" encoding="utf-8"?>
 )";
 
 TEST(MeshLoader, ColladaIsTakenAsWritten) {
-  const TriangleMesh m = load_ok(testing::add_file("mesh/triangle.dae", kTriangleDae));
+  const TriangleMesh m = load_ok(testing::add_builtin_file("mesh/triangle.dae", kTriangleDae));
   ASSERT_EQ(m.indices.size(), 3u);
   Eigen::Vector3f lo, hi;
   ASSERT_TRUE(mesh_bounds(m, lo, hi));
@@ -110,7 +110,7 @@ TEST(MeshLoader, ColladaIsTakenAsWritten) {
 
 TEST(MeshLoader, QuadsAreTriangulated) {
   const std::string path =
-      testing::add_file("mesh/quad.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n");
+      testing::add_builtin_file("mesh/quad.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n");
   EXPECT_EQ(load_ok(path).indices.size(), 6u);
 }
 

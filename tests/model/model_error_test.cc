@@ -7,7 +7,7 @@
 namespace flotilla::model {
 namespace {
 
-using testing::add_file;
+using testing::add_builtin_file;
 using testing::load_error;
 using testing::urdf_with_link;
 
@@ -20,8 +20,8 @@ const std::string kCollision =
 
 // A model folder `dir` with `urdf` and an empty sidecar; returns the URDF's path.
 std::string model(const std::string& dir, const std::string& urdf) {
-  add_file(dir + "/boat.yaml", "format_version: 1\n");
-  return add_file(dir + "/boat.urdf", urdf);
+  add_builtin_file(dir + "/boat.yaml", "format_version: 1\n");
+  return add_builtin_file(dir + "/boat.urdf", urdf);
 }
 
 TEST(ModelErrors, MissingFile) {
@@ -89,8 +89,8 @@ TEST(ModelErrors, ExtensionElementWithUnknownAttribute) {
 }
 
 TEST(ModelErrors, MissingSidecar) {
-  const std::string p =
-      add_file("nosidecar/boat.urdf", urdf_with_link(kInertial + kCollision, "params.yaml"));
+  const std::string p = add_builtin_file("nosidecar/boat.urdf",
+                                         urdf_with_link(kInertial + kCollision, "params.yaml"));
   EXPECT_EQ(load_error(p),
             "builtin:test/nosidecar/boat.urdf:2:13: error: sidecar file 'params.yaml' not found\n"
             "  hint: looked for 'builtin:test/nosidecar/params.yaml'");
@@ -222,8 +222,8 @@ TEST(ModelErrors, MissingMeshFile) {
 }
 
 TEST(ModelErrors, UnreadableMesh) {
-  add_file("badmesh/hull.stl",
-           "solid hull\n  facet normal 0 0 1\n    outer loop\n      vertex 0 0\n");
+  add_builtin_file("badmesh/hull.stl",
+                   "solid hull\n  facet normal 0 0 1\n    outer loop\n      vertex 0 0\n");
   const std::string p =
       model("badmesh", urdf_with_link(kInertial +
                                       "    <visual>\n"
@@ -263,7 +263,7 @@ TEST(ModelErrors, PackageUrl) {
 }
 
 TEST(ModelErrors, MeshWithoutTriangles) {
-  add_file("points/cloud.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\np 1 2 3\n");
+  add_builtin_file("points/cloud.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\np 1 2 3\n");
   const std::string p =
       model("points", urdf_with_link(kInertial +
                                      "    <visual>\n"
@@ -304,8 +304,8 @@ TEST(ModelErrors, UrdfdomPrintsNothing) {
 }
 
 TEST(ModelErrors, AllProblemsReportedTogether) {
-  add_file("several/boat.yaml", "hull:\n  lenth_m: 1.0\n");
-  const std::string p = add_file(
+  add_builtin_file("several/boat.yaml", "hull:\n  lenth_m: 1.0\n");
+  const std::string p = add_builtin_file(
       "several/boat.urdf",
       urdf_with_link("    <inertial>\n"
                      "      <mass value=\"-1\"/>\n"

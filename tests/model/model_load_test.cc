@@ -177,14 +177,14 @@ TEST(ModelLoad, FromBuiltinFiles) {
 }
 
 TEST(ModelLoad, OmittedSidecarKeysKeepTheNoteDefaults) {
-  const std::string urdf = testing::add_file(
+  const std::string urdf = testing::add_builtin_file(
       "defaults/boat.urdf",
       testing::urdf_with_link("    <inertial><mass value=\"8\"/>"
                               "<inertia ixx=\"0.2\" ixy=\"0\" ixz=\"0\" iyy=\"0.7\" iyz=\"0\" "
                               "izz=\"0.8\"/></inertial>\n"
                               "    <collision><geometry><box size=\"0.9 0.4 0.2\"/></geometry>"
                               "</collision>\n"));
-  testing::add_file("defaults/boat.yaml", "# nothing set\n");
+  testing::add_builtin_file("defaults/boat.yaml", "# nothing set\n");
   const BoatModel m = load_boat_model(urdf);
   const BoatModel d = default_boat_model();
   EXPECT_DOUBLE_EQ(m.mass_kg, 8.0);
@@ -200,7 +200,7 @@ TEST(ModelLoad, OmittedSidecarKeysKeepTheNoteDefaults) {
 }
 
 TEST(ModelLoad, PrimitiveVisualsAndCollisionUnion) {
-  const std::string urdf = testing::add_file(
+  const std::string urdf = testing::add_builtin_file(
       "primitives/boat.urdf",
       testing::urdf_with_link(
           "    <inertial><mass value=\"5\"/><inertia ixx=\"0.1\" ixy=\"0\" ixz=\"0\" iyy=\"0.2\" "
@@ -213,7 +213,7 @@ TEST(ModelLoad, PrimitiveVisualsAndCollisionUnion) {
           "</collision>\n"
           "    <collision><origin xyz=\"0 0 0.2\"/><geometry><sphere radius=\"0.1\"/></geometry>"
           "</collision>\n"));
-  testing::add_file("primitives/boat.yaml", "");
+  testing::add_builtin_file("primitives/boat.yaml", "");
   const BoatModel m = load_boat_model(urdf);
   ASSERT_EQ(m.visuals.size(), 3u);
   EXPECT_EQ(m.visuals[0].mesh.indices.size(), 36u);

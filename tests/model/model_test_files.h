@@ -3,10 +3,12 @@
 
 #include <string>
 
+#include "tests/support/builtin_files.h"
+
 namespace flotilla::model::testing {
 
 // Registers `text` as "builtin:test/<name>" and returns that path.
-std::string add_file(const std::string& name, const std::string& text);
+using test_support::add_builtin_file;
 
 // what() of the LoadError that load_boat_model(path) throws, or "no error".
 std::string load_error(const std::string& path);

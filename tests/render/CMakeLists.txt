@@ -3,12 +3,11 @@
 flotilla_test(render_tests
   SOURCES sanitizer_options.cc render_fixtures.cc golden_test.cc scene_state_test.cc camera_test.cc video_test.cc
           live_vs_trace_test.cc job_errors_test.cc
-  DEPS flotilla::render_live flotilla::world)
+  DEPS flotilla::render_live flotilla::world flotilla::test_support)
 target_compile_definitions(render_tests PRIVATE
   FLOTILLA_RENDER_ARTIFACTS="${CMAKE_CURRENT_BINARY_DIR}/artifacts")
 
 flotilla_test(cli_render_tests
   SOURCES cli_render_test.cc render_fixtures.cc sanitizer_options.cc
-  DEPS flotilla::render flotilla::trace)
-add_dependencies(cli_render_tests flotilla)
-target_compile_definitions(cli_render_tests PRIVATE FLOTILLA_BINARY="$<TARGET_FILE:flotilla>")
+  DEPS flotilla::render flotilla::trace flotilla::test_support)
+add_dependencies(cli_render_tests flotilla)  # runs it (tests/support/cli.h)

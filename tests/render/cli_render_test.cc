@@ -1,49 +1,32 @@
 // `flotilla render` and `flotilla run --video` end to end: PNG and MP4 from a trace and from a
 // scenario, the video's frames/fps/duration, one-line errors with exit code 2, Ctrl-C finalising
 // the video so far.
-#include <fcntl.h>
 #include <gtest/gtest.h>
-#include <signal.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <chrono>
 #include <filesystem>
 #include <fstream>
-#include <thread>
 
 #include "engine/core/file_io.h"
 #include "render/png_io.h"
 #include "render/video_encoder.h"
 #include "tests/render/render_fixtures.h"
+#include "tests/support/cli.h"
 
 namespace flotilla::render {
 namespace {
 
-struct Result {
-  int code = -1;
-  std::string out, err;
-};
+using test_support::CliResult;
 
 class CliRender : public ::testing::Test {
  protected:
   // Runs flotilla with `args` (shell-quoted) in the temporary folder.
-  Result cli(const std::string& args) {
-    const std::string out = dir_.path("stdout.txt"), err = dir_.path("stderr.txt");
-    const std::string cmd = "cd '" + dir_.path("") + "' && '" + FLOTILLA_BINARY + "' " + args +
-                            " >'" + out + "' 2>'" + err + "' </dev/null";
-    const int status = std::system(cmd.c_str());
-    Result r;
-    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.out = read_file(out).value_or("");
-    r.err = read_file(err).value_or("");
-    return r;
-  }
-  std::string path(const std::string& name) const { return dir_.path(name); }
+  CliResult cli(const std::string& args) { return test_support::run_flotilla(args, dir_); }
+  std::string path(const std::string& name) const { return dir_.file(name); }
   std::string trace() const { return "--trace '" + testing::small_trace_path() + "'"; }
   // Expects exit code 2 and exactly `message` on the last line of stderr.
   void expect_error(const std::string& args, const std::string& message) {
-    const Result r = cli(args);
+    const CliResult r = cli(args);
     EXPECT_EQ(r.code, 2) << args << "\n" << r.err;
     EXPECT_NE(r.err.find("flotilla: error: " + message + "\n"), std::string::npos) << args << "\n"
                                                                                    << r.err;
@@ -52,7 +35,7 @@ class CliRender : public ::testing::Test {
 };
 
 TEST_F(CliRender, StillFromATraceEqualsTheLibraryFrame) {
-  const Result r = cli("render " + trace() + " --at 10 --size 320x180 -o still.png");
+  const CliResult r = cli("render " + trace() + " --at 10 --size 320x180 -o still.png");
   ASSERT_EQ(r.code, 0) << r.err;
   const Image cli_frame = read_png(path("still.png"));
   const sim::Trace t = testing::small_trace();
@@ -63,7 +46,7 @@ TEST_F(CliRender, StillFromATraceEqualsTheLibraryFrame) {
 }
 
 TEST_F(CliRender, VideoFromATraceHasTheFramesOfItsSchedule) {
-  const Result r =
+  const CliResult r =
       cli("render " + trace() + " --size 320x180 --fps 10 --speedup 2 --from 4 --to 14 -o a.mp4");
   ASSERT_EQ(r.code, 0) << r.err;
   const VideoInfo v = probe_video(path("a.mp4"));
@@ -77,13 +60,13 @@ TEST_F(CliRender, VideoFromATraceHasTheFramesOfItsSchedule) {
 }
 
 TEST_F(CliRender, ScenarioIsSimulatedAndRendered) {
-  const Result r = cli("render --duration 4 --fps 5 --speedup 1 --size 320x180 -o s.mp4");
+  const CliResult r = cli("render --duration 4 --fps 5 --speedup 1 --size 320x180 -o s.mp4");
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(probe_video(path("s.mp4")).decoded_frames, 21);
 }
 
 TEST_F(CliRender, RunVideoIsTheSameShortcut) {
-  const Result r = cli("run --duration 3 -q --video v.mp4");
+  const CliResult r = cli("run --duration 3 -q --video v.mp4");
   ASSERT_EQ(r.code, 0) << r.err;
   const VideoInfo v = probe_video(path("v.mp4"));
   EXPECT_EQ(v.width, 1280);
@@ -120,7 +103,7 @@ TEST_F(CliRender, BadInputIsAOneLineErrorWithExitCode2) {
   std::string text = read_file(testing::small_trace_path()).value();
   text.replace(text.find("\"version\":1"), 11, "\"version\":2");
   std::ofstream(path("v2.trace")) << text;
-  const Result r = cli("render --trace v2.trace -o a.mp4");
+  const CliResult r = cli("render --trace v2.trace -o a.mp4");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("v2.trace:1:1: error: trace format version 2 is not supported (this build "
                        "reads version 1)"),
@@ -132,24 +115,12 @@ TEST_F(CliRender, BadInputIsAOneLineErrorWithExitCode2) {
 TEST_F(CliRender, CtrlCFinalisesTheVideoSoFar) {
   const std::string video = path("long.mp4");
   const std::string trace_path = testing::small_trace_path();
-  const pid_t pid = fork();
-  ASSERT_GE(pid, 0);
-  if (pid == 0) {
-    const int null = ::open("/dev/null", O_WRONLY);
-    dup2(null, STDOUT_FILENO);
-    dup2(null, STDERR_FILENO);
-    execl(FLOTILLA_BINARY, FLOTILLA_BINARY, "render", "--trace", trace_path.c_str(), "--speedup",
-          "0.01", "--size", "320x180", "-o", video.c_str(), static_cast<char*>(nullptr));
-    _exit(127);
-  }
-  for (int i = 0; i < 400 && read_file(video).value_or("").size() < 100000; ++i) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(25));
-  }
-  kill(pid, SIGINT);
-  int status = 0;
-  waitpid(pid, &status, 0);
-  ASSERT_TRUE(WIFEXITED(status));
-  EXPECT_EQ(WEXITSTATUS(status), 130);
+  // Interrupted once the video holds some frames.
+  ASSERT_EQ(
+      test_support::interrupt_flotilla(
+          {"render", "--trace", trace_path, "--speedup", "0.01", "--size", "320x180", "-o", video},
+          test_support::file_reaches(video, 100000), std::chrono::milliseconds(400 * 25)),
+      130);
   const VideoInfo v = probe_video(video);
   EXPECT_GT(v.decoded_frames, 10);
   EXPECT_LT(v.decoded_frames, 60001);

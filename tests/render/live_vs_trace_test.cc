@@ -58,7 +58,7 @@ TEST(LiveFrames, EqualTheFramesOfTheRecordedTrace) {
   sim::Simulation simulation(scenario, models);
   MissionHook hook;
   simulation.set_control_hook(&hook);
-  sim::TraceWriter writer(dir.path("run.trace"), simulation);
+  sim::TraceWriter writer(dir.file("run.trace"), simulation);
   FrameSchedule schedule;
   schedule.from_s = 0.0;
   schedule.to_s = 6.0;
@@ -75,7 +75,7 @@ TEST(LiveFrames, EqualTheFramesOfTheRecordedTrace) {
   ASSERT_EQ(live_out.frames(), schedule.frame_count());
   ASSERT_GT(live_out.frames(), 15);
 
-  const sim::Trace trace = sim::read_trace(dir.path("run.trace"));
+  const sim::Trace trace = sim::read_trace(dir.file("run.trace"));
   ASSERT_FALSE(trace.mission.empty());
   Renderer renderer(trace.header, options);
   for (std::size_t k = 0; k < live_out.frames_.size(); ++k) {

@@ -1,8 +1,6 @@
 // Render test fixtures.
 #include "tests/render/render_fixtures.h"
 
-#include <random>
-
 #include "engine/sim/trace_reader.h"
 
 namespace flotilla::render::testing {
@@ -25,17 +23,6 @@ RenderOptions small_options(const std::string& camera) {
   o.height = 180;
   o.camera = parse_camera(camera);
   return o;
-}
-
-TempDir::TempDir() {
-  dir_ = std::filesystem::temp_directory_path() /
-         ("flotilla-render-" + std::to_string(std::random_device{}()));
-  std::filesystem::create_directories(dir_);
-}
-
-TempDir::~TempDir() {
-  std::error_code ec;
-  std::filesystem::remove_all(dir_, ec);
 }
 
 }  // namespace flotilla::render::testing

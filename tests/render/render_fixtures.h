@@ -1,11 +1,12 @@
-// Shared fixtures of the render tests: the fixed small trace, a temporary folder, small options.
+// Shared fixtures of the render tests: the fixed small trace, small options, and the support
+// library's temporary folder.
 #pragma once
 
-#include <filesystem>
 #include <string>
 
 #include "engine/sim/trace_format.h"
 #include "render/renderer.h"
+#include "tests/support/temp_dir.h"
 
 namespace flotilla::render::testing {
 
@@ -17,17 +18,7 @@ std::string small_trace_path();
 // 320x180, the given camera, HUD on.
 RenderOptions small_options(const std::string& camera = "top");
 
-// A fresh folder under the system's temporary folder, removed by the destructor.
-class TempDir {
- public:
-  TempDir();
-  ~TempDir();
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  std::string path(const std::string& name) const { return (dir_ / name).string(); }
-
- private:
-  std::filesystem::path dir_;
-};
+// A temporary folder removed after the test.
+using test_support::TempDir;
 
 }  // namespace flotilla::render::testing

@@ -35,7 +35,7 @@ VideoSettings small_video(int fps) {
 
 TEST(Video, FramesFpsAndDurationReadBack) {
   testing::TempDir dir;
-  const std::string path = dir.path("a.mp4");
+  const std::string path = dir.file("a.mp4");
   {
     VideoEncoder enc(path, small_video(30));
     for (int k = 0; k < 45; ++k) enc.add_frame(synthetic_frame(320, 180, k));
@@ -57,7 +57,7 @@ TEST(Video, FramesFpsAndDurationReadBack) {
 
 TEST(Video, OtherFrameRate) {
   testing::TempDir dir;
-  const std::string path = dir.path("b.mp4");
+  const std::string path = dir.file("b.mp4");
   {
     VideoEncoder enc(path, small_video(24));
     for (int k = 0; k < 12; ++k) enc.add_frame(synthetic_frame(320, 180, k));
@@ -70,7 +70,7 @@ TEST(Video, OtherFrameRate) {
 
 TEST(Video, ThreadedEncoderKeepsOrderAndCount) {
   testing::TempDir dir;
-  const std::string path = dir.path("c.mp4");
+  const std::string path = dir.file("c.mp4");
   {
     ThreadedVideoEncoder enc(path, small_video(30), 2);
     for (int k = 0; k < 40; ++k) {
@@ -86,7 +86,7 @@ TEST(Video, ThreadedEncoderKeepsOrderAndCount) {
 
 TEST(Video, InterruptedExportStillPlays) {
   testing::TempDir dir;
-  const std::string path = dir.path("d.mp4");
+  const std::string path = dir.file("d.mp4");
   {
     ThreadedVideoEncoder enc(path, small_video(30));
     for (int k = 0; k < 17; ++k) enc.submit(synthetic_frame(320, 180, k));
@@ -100,11 +100,11 @@ TEST(Video, InterruptedExportStillPlays) {
 TEST(Video, SameFramesGiveSameBytes) {
   testing::TempDir dir;
   for (const char* name : {"e1.mp4", "e2.mp4"}) {
-    ThreadedVideoEncoder enc(dir.path(name), small_video(30));
+    ThreadedVideoEncoder enc(dir.file(name), small_video(30));
     for (int k = 0; k < 20; ++k) enc.submit(synthetic_frame(320, 180, k));
     enc.finish();
   }
-  const auto a = read_file(dir.path("e1.mp4")), b = read_file(dir.path("e2.mp4"));
+  const auto a = read_file(dir.file("e1.mp4")), b = read_file(dir.file("e2.mp4"));
   ASSERT_TRUE(a && b);
   EXPECT_TRUE(*a == *b);
 }
@@ -126,7 +126,7 @@ TEST(Video, ErrorsAreOneLine) {
     EXPECT_STREQ(e.what(), "a video needs an even width and height (yuv420p), not 321x180");
   }
   testing::TempDir dir;
-  VideoEncoder enc(dir.path("f.mp4"), small_video(30));
+  VideoEncoder enc(dir.file("f.mp4"), small_video(30));
   try {
     enc.add_frame(Image(64, 64));
     FAIL();

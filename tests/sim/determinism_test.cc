@@ -40,27 +40,25 @@ std::string run_to_trace(std::uint64_t seed, const std::string& path) {
 }
 
 TEST(Determinism, SameSeedGivesBitIdenticalTrace) {
-  const auto dir = testing::temp_dir("determinism");
-  const std::string a = run_to_trace(7, (dir / "a.trace").string());
-  const std::string b = run_to_trace(7, (dir / "b.trace").string());
+  const test_support::TempDir dir("flotilla-test-determinism");
+  const std::string a = run_to_trace(7, dir.file("a.trace"));
+  const std::string b = run_to_trace(7, dir.file("b.trace"));
   ASSERT_GT(a.size(), 10000u);
   EXPECT_TRUE(a == b) << "traces of the same seed differ";
-  std::filesystem::remove_all(dir);
 }
 
 TEST(Determinism, DifferentSeedGivesDifferentBatteryTrace) {
-  const auto dir = testing::temp_dir("seeds");
-  run_to_trace(7, (dir / "a.trace").string());
-  run_to_trace(8, (dir / "b.trace").string());
-  const Trace a = read_trace((dir / "a.trace").string());
-  const Trace b = read_trace((dir / "b.trace").string());
+  const test_support::TempDir dir("flotilla-test-seeds");
+  run_to_trace(7, dir.file("a.trace"));
+  run_to_trace(8, dir.file("b.trace"));
+  const Trace a = read_trace(dir.file("a.trace"));
+  const Trace b = read_trace(dir.file("b.trace"));
   ASSERT_EQ(a.samples.size(), b.samples.size());
   int differing = 0;
   for (std::size_t i = 0; i < a.samples.size(); ++i) {
     differing += a.samples[i].boats[0].battery_level != b.samples[i].boats[0].battery_level;
   }
   EXPECT_GT(differing, static_cast<int>(a.samples.size()) / 2);
-  std::filesystem::remove_all(dir);
 }
 
 TEST(Determinism, StateHashMatchesSideBySide) {

@@ -1,14 +1,15 @@
-// Scenario builders for loop tests: open water, default boats, no files needed.
+// Scenario builders for loop tests: open water, default boats, no files needed (temporary
+// folders: tests/support/temp_dir.h).
 #pragma once
 
-#include <filesystem>
+#include <cmath>
 #include <memory>
-#include <random>
 #include <string>
 
 #include "engine/model/boat_model.h"
 #include "engine/sim/simulation.h"
 #include "engine/world/world_spec.h"
+#include "tests/support/temp_dir.h"
 
 namespace flotilla::sim::testing {
 
@@ -41,14 +42,6 @@ inline std::vector<std::shared_ptr<const model::BoatModel>> default_models(
 inline void run_for(Simulation& sim, double seconds) {
   const auto ticks = static_cast<Tick>(std::llround(seconds / sim.dt_s()));
   for (Tick i = 0; i < ticks; ++i) sim.step();
-}
-
-// A fresh, unique temporary folder for one test.
-inline std::filesystem::path temp_dir(const std::string& name) {
-  auto dir = std::filesystem::temp_directory_path() /
-             ("flotilla-test-" + name + "-" + std::to_string(std::random_device{}()));
-  std::filesystem::create_directories(dir);
-  return dir;
 }
 
 }  // namespace flotilla::sim::testing

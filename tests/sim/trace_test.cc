@@ -34,8 +34,8 @@ world::ScenarioSpec small() {
 }
 
 TEST(Trace, RoundTripsHeaderSamplesEventsAndEnd) {
-  const auto dir = testing::temp_dir("trace");
-  const std::string path = (dir / "run.trace").string();
+  const test_support::TempDir dir("flotilla-test-trace");
+  const std::string path = dir.file("run.trace");
   const world::ScenarioSpec s = small();
   Simulation sim(s, testing::default_models(s));
   {
@@ -61,12 +61,11 @@ TEST(Trace, RoundTripsHeaderSamplesEventsAndEnd) {
   ASSERT_FALSE(t.events.empty());
   EXPECT_EQ(t.events.front().kind, "Command");
   EXPECT_EQ(t.events.front().boat, "boat0");
-  std::filesystem::remove_all(dir);
 }
 
 TEST(Trace, InterruptedTraceKeepsEverythingBeforeTheCut) {
-  const auto dir = testing::temp_dir("cut");
-  const std::string path = (dir / "run.trace").string();
+  const test_support::TempDir dir("flotilla-test-cut");
+  const std::string path = dir.file("run.trace");
   const world::ScenarioSpec s = small();
   {
     Simulation sim(s, testing::default_models(s));
@@ -81,7 +80,6 @@ TEST(Trace, InterruptedTraceKeepsEverythingBeforeTheCut) {
   EXPECT_TRUE(t.truncated);
   EXPECT_FALSE(t.end.has_value());
   EXPECT_EQ(t.samples.size(), 50u);  // the 51st sample was cut
-  std::filesystem::remove_all(dir);
 }
 
 TEST(Trace, OtherVersionIsAClearError) {
@@ -132,8 +130,8 @@ TEST(Trace, SampleAtInterpolates) {
 }
 
 TEST(Csv, OneRowPerBoatPerSample) {
-  const auto dir = testing::temp_dir("csv");
-  const std::string path = (dir / "run.csv").string();
+  const test_support::TempDir dir("flotilla-test-csv");
+  const std::string path = dir.file("run.csv");
   const world::ScenarioSpec s = small();
   Simulation sim(s, testing::default_models(s));
   CsvWriter csv(path, sim);
@@ -148,7 +146,6 @@ TEST(Csv, OneRowPerBoatPerSample) {
   int rows = 0;
   for (std::string line; std::getline(in, line);) ++rows;
   EXPECT_EQ(rows, 2 * 21);
-  std::filesystem::remove_all(dir);
 }
 
 TEST(Summary, HasTheRequiredFields) {

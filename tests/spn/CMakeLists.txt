@@ -2,4 +2,4 @@
 flotilla_test(spn_tests
   SOURCES requirement_test.cc rules_test.cc lifecycle_test.cc clv_walkthrough_test.cc
           interrupt_test.cc determinism_test.cc validation_test.cc dot_test.cc pnml_test.cc
-  DEPS flotilla::spn)
+  DEPS flotilla::spn flotilla::test_support)

@@ -210,8 +210,8 @@ transitions:
 )";
 
 TEST(NestedInterrupt, GeneralInterruptInsideAProxyInterruptSubMission) {
-  testing::add_file("shelter.yaml", kShelter);
-  testing::add_file("relocate.yaml", kRelocate);
+  testing::add_builtin_file("shelter.yaml", kShelter);
+  testing::add_builtin_file("relocate.yaml", kRelocate);
   Harness h(testing::plan("survey.yaml", kSurvey));
   const ProxyId b0 = h.rt.add_proxy("b0");
   h.rt.add_proxy("b1");

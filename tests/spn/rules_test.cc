@@ -136,7 +136,7 @@ transitions:
 }
 
 TEST(Rules, SubMissionTokensAreTheTokensThatReachedTheEnd) {
-  testing::add_file("child_return.yaml", kChildReturn);
+  testing::add_builtin_file("child_return.yaml", kChildReturn);
   Harness h(plan("parent_dynamic.yaml", parent_with("child_return.yaml", "dynamic")));
   const ProxyId b0 = h.rt.add_proxy("b0");
   const ProxyId b1 = h.rt.add_proxy("b1");
@@ -154,7 +154,7 @@ TEST(Rules, SubMissionTokensAreTheTokensThatReachedTheEnd) {
 }
 
 TEST(Rules, StaticVersusDynamicSubMissionTokenFlow) {
-  testing::add_file("child_return.yaml", kChildReturn);
+  testing::add_builtin_file("child_return.yaml", kChildReturn);
   for (const std::string mode : {"dynamic", "static"}) {
     Harness h(plan("parent_" + mode + ".yaml", parent_with("child_return.yaml", mode)));
     const ProxyId b0 = h.rt.add_proxy("b0");
@@ -214,7 +214,7 @@ transitions:
 )";
 
 TEST(Rules, CompletionGatingAndItsReset) {
-  testing::add_file("gate_child.yaml", kGateChild);
+  testing::add_builtin_file("gate_child.yaml", kGateChild);
   Harness h(plan("gate_parent.yaml", kGateParent));
   const ProxyId b0 = h.rt.add_proxy("b0");
   const ProxyId b1 = h.rt.add_proxy("b1");
@@ -549,7 +549,7 @@ transitions:
 )";
 
 TEST(Rules, SubMissionsReturnValuesThroughInheritedVariables) {
-  testing::add_file("inherit_child.yaml", kInheritChild);
+  testing::add_builtin_file("inherit_child.yaml", kInheritChild);
   testing::Harness h(testing::plan("inherit_parent.yaml", kInheritParent));
   h.rt.add_proxy("b0");
   const InstanceId m = h.rt.start();

@@ -4,7 +4,6 @@
 
 #include <gtest/gtest.h>
 
-#include <deque>
 #include <memory>
 #include <string>
 #include <vector>
@@ -12,6 +11,7 @@
 #include "engine/core/file_io.h"
 #include "engine/spn/plan_loader.h"
 #include "engine/spn/runtime.h"
+#include "tests/support/builtin_files.h"
 
 namespace flotilla::spn::testing {
 
@@ -21,12 +21,7 @@ inline std::shared_ptr<const EventCatalogue> catalogue() {
 }
 
 // Registers `yaml` as builtin:test/<name> (kept alive for the whole test binary).
-inline std::string add_file(const std::string& name, const std::string& yaml) {
-  static std::deque<std::string> texts;
-  texts.push_back(yaml);
-  register_builtin_file("test/" + name, texts.back());
-  return "builtin:test/" + name;
-}
+using test_support::add_builtin_file;
 
 inline std::string diagnostics_text(const DiagnosticSink& sink) {
   std::string s;
@@ -37,7 +32,7 @@ inline std::string diagnostics_text(const DiagnosticSink& sink) {
 // Loads an inline plan that must be valid.
 inline std::shared_ptr<const PlanLibrary> plan(const std::string& name, const std::string& yaml) {
   DiagnosticSink sink;
-  auto lib = load_plan(add_file(name, yaml), catalogue(), sink);
+  auto lib = load_plan(add_builtin_file(name, yaml), catalogue(), sink);
   EXPECT_TRUE(lib) << diagnostics_text(sink);
   return lib;
 }
@@ -53,7 +48,7 @@ inline std::shared_ptr<const PlanLibrary> repo_plan(const std::string& file) {
 // Diagnostics of loading an inline plan (which may be invalid).
 inline std::string load_messages(const std::string& name, const std::string& yaml) {
   DiagnosticSink sink;
-  load_plan(add_file(name, yaml), catalogue(), sink);
+  load_plan(add_builtin_file(name, yaml), catalogue(), sink);
   return diagnostics_text(sink);
 }
 

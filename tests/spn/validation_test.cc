@@ -225,7 +225,7 @@ TEST(Validation, MissingSubMissionFile) {
 }
 
 TEST(Validation, IncludeCycle) {
-  testing::add_file("cycle_b.yaml",
+  testing::add_builtin_file("cycle_b.yaml",
                     with_line(5, "  - {name: start, start: true, submissions: [cycle_a.yaml]}"));
   EXPECT_EQ(messages("cycle_a.yaml",
                      with_line(5, "  - {name: start, start: true, submissions: [cycle_b.yaml]}")),
@@ -235,7 +235,7 @@ TEST(Validation, IncludeCycle) {
 }
 
 TEST(Validation, InheritedVariableMissingOrMistypedInParent) {
-  testing::add_file("child_inherits.yaml",
+  testing::add_builtin_file("child_inherits.yaml",
                     with_line(3, "variables: {paths: {type: proxy_paths, scope: inherited}}"));
   const std::string include =
       with_line(5, "  - {name: start, start: true, submissions: [child_inherits.yaml]}");
@@ -270,7 +270,7 @@ TEST(Validation, VariableDeclarations) {
 }
 
 TEST(Validation, GlobalVariableWithTwoTypes) {
-  testing::add_file("global_b.yaml",
+  testing::add_builtin_file("global_b.yaml",
                     with_line(3, "variables: {home: {type: points, scope: global}}"));
   const std::string text =
       with_line(3, "variables: {home: {type: point, scope: global}}",
@@ -347,7 +347,7 @@ TEST(Validation, RepositoryPlansAreClean) {
 
 TEST(Validation, LoadOrThrowCarriesEveryMessage) {
   try {
-    load_plan_or_throw(testing::add_file("throw.yaml", with_line(5, "  - {name: start}")),
+    load_plan_or_throw(testing::add_builtin_file("throw.yaml", with_line(5, "  - {name: start}")),
                        testing::catalogue());
     FAIL() << "expected LoadError";
   } catch (const LoadError& e) {

@@ -7,6 +7,7 @@
 
 #include "engine/core/file_io.h"
 #include "engine/world/scenario_loader.h"
+#include "tests/support/builtin_files.h"
 #include "tests/world/scenario_test_util.h"
 
 namespace flotilla::world {
@@ -50,10 +51,8 @@ TEST(DataFiles, LakeIsTheDefaultScenario) {
 TEST(DataFiles, LakeAlsoLoadsAsABuiltinPath) {
   SKIP_WITHOUT_MODEL();
   // The CLI embeds worlds/ and models/ as builtin: files; simulate that with the real contents.
-  static const std::string lake = *read_file(kWorlds + "lake.yaml");
-  static const std::string model = *read_file(kModel);
-  register_builtin_file("worlds/lake.yaml", lake);
-  register_builtin_file("models/airboat/airboat.urdf", model);
+  test_support::register_source_file("worlds/lake.yaml");
+  test_support::register_source_file("models/airboat/airboat.urdf");
   const ScenarioSpec s = load_scenario("builtin:worlds/lake.yaml");
   EXPECT_EQ(s.boats[0].model_path, "builtin:models/airboat/airboat.urdf");
 }

@@ -2,37 +2,13 @@
 #include "tests/world/scenario_test_util.h"
 
 #include <gtest/gtest.h>
-#include <unistd.h>
-
-#include <cstdlib>
-#include <filesystem>
-#include <fstream>
-#include <vector>
 
 #include "engine/core/diagnostics.h"
 
 namespace flotilla::world::testing {
 
-TempDir::TempDir() {
-  std::string pattern = (std::filesystem::temp_directory_path() / "flotilla_world_XXXXXX").string();
-  std::vector<char> buf(pattern.begin(), pattern.end());
-  buf.push_back('\0');
-  if (!mkdtemp(buf.data())) throw std::runtime_error("mkdtemp failed");
-  path_ = buf.data();
+TempDir::TempDir() : test_support::TempDir("flotilla-world") {
   write("boat.urdf", "<robot name='placeholder'/>\n");
-}
-
-TempDir::~TempDir() {
-  std::error_code ec;
-  std::filesystem::remove_all(path_, ec);
-}
-
-std::string TempDir::write(const std::string& name, const std::string& text) const {
-  const std::filesystem::path p = std::filesystem::path(path_) / name;
-  std::filesystem::create_directories(p.parent_path());
-  std::ofstream out(p, std::ios::binary);
-  out << text;
-  return p.string();
 }
 
 std::string load_errors(const TempDir& dir, const std::string& text, const std::string& name) {

@@ -1,29 +1,19 @@
-// Helpers for world tests: a unique temporary folder with a placeholder boat model, and loading
+// Helpers for world tests: a temporary folder with a placeholder boat model, and loading
 // scenario text there with the error diagnostics returned as one string.
 #pragma once
 
 #include <string>
 
 #include "engine/world/scenario_loader.h"
+#include "tests/support/temp_dir.h"
 
 namespace flotilla::world::testing {
 
-// A fresh folder under the system temp dir, removed with its contents on destruction. It holds
-// `boat.urdf`, a placeholder file: the scenario loader only checks that a model file exists.
-class TempDir {
+// A test_support::TempDir ("flotilla-world-...") that holds `boat.urdf`, a placeholder file: the
+// scenario loader only checks that a model file exists.
+class TempDir : public test_support::TempDir {
  public:
   TempDir();
-  ~TempDir();
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-
-  const std::string& path() const { return path_; }
-  // Writes `text` to path()/name (creating folders) and returns the full path.
-  std::string write(const std::string& name, const std::string& text) const;
-  std::string file(const std::string& name) const { return path_ + "/" + name; }
-
- private:
-  std::string path_;
 };
 
 // Loads `text` as the scenario file `name` in `dir`. Returns the formatted error diagnostics (one
