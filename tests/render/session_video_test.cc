@@ -47,20 +47,20 @@ session::RunSettings planar_lake(double duration_s) {
 TEST(SessionVideo, StillEndsTheRunOnceRendered) {
   testing::TempDir dir;
   session::RunSettings s = planar_lake(60.0);
-  s.outputs.push_back(live_video(small_job(dir.path("still.png"), 2.0)));
+  s.outputs.push_back(live_video(small_job(dir.file("still.png"), 2.0)));
   s.stop_when_outputs_done = true;
   Messages m;
   const session::RunResult r = session::run_session(s, m.control());
   EXPECT_EQ(r.exit_status, 0);
   EXPECT_TRUE(m.lines.empty()) << m.lines.front();
   EXPECT_DOUBLE_EQ(r.summary.at("sim_time_s").get<double>(), 2.0);  // the sample at 2 s
-  EXPECT_TRUE(read_file(dir.path("still.png")).has_value());
+  EXPECT_TRUE(read_file(dir.file("still.png")).has_value());
 }
 
 TEST(SessionVideo, ProgressIsInFramesAndAStopKeepsTheFramesSoFar) {
   testing::TempDir dir;
   session::RunSettings s = planar_lake(200.0);  // 501 frames at 4 s per video second, 10 fps
-  const std::string path = dir.path("run.mp4");
+  const std::string path = dir.file("run.mp4");
   session::RunSession session(s);
   session.add_output(std::make_unique<LiveVideo>(small_job(path), session.simulation()));
   StopFlag stop;
@@ -91,7 +91,7 @@ TEST(SessionVideo, ProgressIsInFramesAndAStopKeepsTheFramesSoFar) {
 TEST(SessionVideo, StillAfterTheEndOfTheRunCannotStart) {
   testing::TempDir dir;
   session::RunSettings s = planar_lake(4.0);
-  s.outputs.push_back(live_video(small_job(dir.path("late.png"), 9.0)));
+  s.outputs.push_back(live_video(small_job(dir.file("late.png"), 9.0)));
   Messages m;
   EXPECT_EQ(session::run_session(s, m.control()).exit_status, 2);
   EXPECT_EQ(
@@ -101,7 +101,7 @@ TEST(SessionVideo, StillAfterTheEndOfTheRunCannotStart) {
 
 TEST(TracePlayback, StopBeforeTheFirstFrame) {
   testing::TempDir dir;
-  const std::string path = dir.path("t.mp4");
+  const std::string path = dir.file("t.mp4");
   StopFlag stop;
   stop.request();
   Messages m;
@@ -115,7 +115,7 @@ TEST(TracePlayback, AllFramesWithProgress) {
   testing::TempDir dir;
   Messages m;
   const sim::Trace trace = testing::small_trace();
-  EXPECT_EQ(render_trace(trace, "small.trace", small_job(dir.path("t.mp4")), m.control()), 0);
+  EXPECT_EQ(render_trace(trace, "small.trace", small_job(dir.file("t.mp4")), m.control()), 0);
   EXPECT_TRUE(m.lines.empty());
   ASSERT_FALSE(m.progress.empty());
   EXPECT_DOUBLE_EQ(m.progress.back().done, m.progress.back().total);
@@ -127,16 +127,16 @@ TEST(TracePlayback, Errors) {
   Messages m1;
   sim::Trace empty = testing::small_trace();
   empty.samples.clear();
-  EXPECT_EQ(render_trace(empty, "e.trace", small_job(dir.path("t.mp4")), m1.control()), 2);
+  EXPECT_EQ(render_trace(empty, "e.trace", small_job(dir.file("t.mp4")), m1.control()), 2);
   EXPECT_EQ(m1.lines, (std::vector<std::string>{"E: trace 'e.trace' has no samples to render"}));
   Messages m2;
-  EXPECT_EQ(render_trace_file(dir.path("none.trace"), small_job(dir.path("t.mp4")), m2.control()),
+  EXPECT_EQ(render_trace_file(dir.file("none.trace"), small_job(dir.file("t.mp4")), m2.control()),
             2);
   ASSERT_EQ(m2.lines.size(), 2u);
-  EXPECT_TRUE(m2.lines[0].starts_with("D: " + dir.path("none.trace") + ": error:")) << m2.lines[0];
-  EXPECT_EQ(m2.lines[1], "E: cannot read trace '" + dir.path("none.trace") + "'");
+  EXPECT_TRUE(m2.lines[0].starts_with("D: " + dir.file("none.trace") + ": error:")) << m2.lines[0];
+  EXPECT_EQ(m2.lines[1], "E: cannot read trace '" + dir.file("none.trace") + "'");
   Messages m3;
-  EXPECT_EQ(render_trace(testing::small_trace(), "small.trace", small_job(dir.path("x.png"), 99.0),
+  EXPECT_EQ(render_trace(testing::small_trace(), "small.trace", small_job(dir.file("x.png"), 99.0),
                          m3.control()),
             2);
   ASSERT_EQ(m3.lines.size(), 1u);

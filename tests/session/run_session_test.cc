@@ -3,38 +3,21 @@
 #include "engine/session/run_session.h"
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
-#include <filesystem>
-#include <fstream>
-#include <random>
 #include <sstream>
 
 #include "engine/core/file_io.h"
 #include "engine/mission/mission_summary.h"
 #include "engine/physics/water_world.h"
 #include "engine/sim/trace_reader.h"
+#include "tests/support/temp_dir.h"
 
 namespace flotilla::session {
 namespace {
 
-namespace fs = std::filesystem;
-
 const std::string kRoot = FLOTILLA_SOURCE_DIR;
 
-class TempDir {
- public:
-  TempDir()
-      : dir_(fs::temp_directory_path() / ("flotilla-session-" + std::to_string(::getpid()) + "-" +
-                                          std::to_string(std::random_device{}()))) {
-    fs::create_directories(dir_);
-  }
-  ~TempDir() { fs::remove_all(dir_); }
-  std::string path(const std::string& name) const { return (dir_ / name).string(); }
-
- private:
-  fs::path dir_;
-};
+using test_support::TempDir;
 
 // Every message a session reports, in order, as "D: text" (diagnostic) or "E: text" (error).
 struct Messages {
@@ -112,7 +95,7 @@ TEST(RunSession, SummaryIsOneValueWithTheKeysOfTheRunAndTheMission) {
   s.scenario = kRoot + "/worlds/clv_lake.yaml";
   s.overrides.fidelity = world::Fidelity::kPlanar;
   s.overrides.duration_s = 20.0;
-  s.summary_path = dir.path("summary.json");
+  s.summary_path = dir.file("summary.json");
   RunSession session(s);
   const RunResult& r = session.run();
   EXPECT_EQ(r.exit_status, 0);
@@ -183,21 +166,22 @@ TEST(RunSession, PlanCompletedEnd) {
 
 TEST(RunSession, IdleEnd) {
   TempDir dir;
-  std::ofstream(dir.path("idle.yaml")) << "format: flotilla-scenario/1\n"
-                                          "name: idle\n"
-                                          "world:\n"
-                                          "  name: pond\n"
-                                          "  water: [[0, 0], [100, 0], [100, 100], [0, 100]]\n"
-                                          "boats:\n"
-                                          "  - {name: a, model: "
-                                       << kRoot
-                                       << "/models/airboat/airboat.urdf, position: [50, 50]}\n"
-                                          "sim: {fidelity: planar, duration_s: 100, "
-                                          "stop_when_idle: true}\n"
-                                          "commands:\n"
-                                          "  - {boat: a, goto: [60, 50], radius_m: 2}\n";
+  const std::string path = dir.write("idle.yaml",
+                                     "format: flotilla-scenario/1\n"
+                                     "name: idle\n"
+                                     "world:\n"
+                                     "  name: pond\n"
+                                     "  water: [[0, 0], [100, 0], [100, 100], [0, 100]]\n"
+                                     "boats:\n"
+                                     "  - {name: a, model: " +
+                                         kRoot +
+                                         "/models/airboat/airboat.urdf, position: [50, 50]}\n"
+                                         "sim: {fidelity: planar, duration_s: 100, "
+                                         "stop_when_idle: true}\n"
+                                         "commands:\n"
+                                         "  - {boat: a, goto: [60, 50], radius_m: 2}\n");
   RunSettings s;
-  s.scenario = dir.path("idle.yaml");
+  s.scenario = path;
   RunSession session(s);
   const RunResult& r = session.run();
   EXPECT_EQ(r.end.kind, sim::EndKind::kIdle);
@@ -210,9 +194,9 @@ TEST(RunSession, IdleEnd) {
 TEST(RunSession, StopRequestInterruptsAndKeepsWhatWasRecorded) {
   TempDir dir;
   RunSettings s = planar_lake(1000.0);
-  s.trace_path = dir.path("run.trace");
-  s.csv_path = dir.path("run.csv");
-  s.summary_path = dir.path("summary.json");
+  s.trace_path = dir.file("run.trace");
+  s.csv_path = dir.file("run.csv");
+  s.summary_path = dir.file("summary.json");
   RunSession session(s);
   StopFlag stop;
   AtTick at(403, [&] { stop.request(); });  // 10.075 s: off the 10 Hz record grid
@@ -317,7 +301,7 @@ TEST(RunSession, StopsWhenEveryOutputIsDone) {
 TEST(RunSession, FailingOutputEndsTheRunWithAnErrorAndStatus2) {
   TempDir dir;
   RunSettings s = planar_lake(100.0);
-  s.trace_path = dir.path("run.trace");
+  s.trace_path = dir.file("run.trace");
   RunSession session(s);
   auto probe = std::make_unique<ProbeOutput>();
   probe->fail_at = 30;
@@ -365,7 +349,7 @@ TEST(RunSession, RunsOnce) {
 TEST(RunSessionSetup, MissingScenario) {
   TempDir dir;
   RunSettings s;
-  s.scenario = dir.path("nope.yaml");
+  s.scenario = dir.file("nope.yaml");
   try {
     RunSession session(s);
     FAIL() << "no error";
