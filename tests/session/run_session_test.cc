@@ -232,6 +232,27 @@ TEST(RunSession, StopRequestInterruptsAndKeepsWhatWasRecorded) {
   EXPECT_DOUBLE_EQ(j.at("sim_time_s").get<double>(), 10.075);
 }
 
+// Ctrl-C as the command line gets it: SIGINT, turned into the stop request by ScopedSigintStop.
+TEST(RunSession, SigintDuringTheRunStopsIt) {
+  TempDir dir;
+  RunSettings s = planar_lake(1000.0);
+  s.trace_path = dir.file("run.trace");
+  RunSession session(s);
+  StopFlag stop;
+  ScopedSigintStop sigint(stop);
+  AtTick at(100, [] { std::raise(SIGINT); });
+  session.add_observer(&at);
+  JobControl control;
+  control.stop = &stop;
+  const RunResult& r = session.run(control);
+  EXPECT_EQ(r.exit_status, exit_status::kInterrupted);
+  EXPECT_EQ(session.simulation().tick(), 100);
+  const sim::Trace t = sim::read_trace(s.trace_path);
+  ASSERT_TRUE(t.end.has_value());
+  EXPECT_EQ(t.end->reason, "interrupted");
+  EXPECT_DOUBLE_EQ(t.end->time_s, 2.5);
+}
+
 TEST(RunSession, StopRequestedBeforeTheFirstStep) {
   RunSession session(planar_lake(10.0));
   StopFlag stop;
