@@ -16,11 +16,9 @@ LiveTraceRecorder::LiveTraceRecorder(const sim::Simulation& sim) {
 void LiveTraceRecorder::on_step(const sim::Simulation& sim,
                                 const std::vector<sim::SimEvent>& events) {
   if (finished_) return;
-  for (const sim::SimEvent& e : events) {
-    trace_.events.push_back({e.tick, e.time_s, e.boat >= 0 ? sim.boat_name(e.boat) : std::string(),
-                             sim::to_string(e.kind), e.detail, e.value});
-  }
-  for (const sim::TraceMissionEvent& m : sim.last_mission_events()) trace_.mission.push_back(m);
+  trace_.events.insert(trace_.events.end(), events.begin(), events.end());
+  const auto& records = sim.last_mission_records();
+  trace_.mission.insert(trace_.mission.end(), records.begin(), records.end());
   if (sim.tick() % record_divisor_ == 0) trace_.samples.push_back(sim::make_trace_sample(sim));
 }
 

@@ -145,6 +145,8 @@ struct Renderer::Impl {
   double arrow_spacing_m = 10.0;
   double speed_scale_mps = 1.0;
 
+  SceneStateCursor scene;  // frames usually come in time order: records are applied once
+
   // Per-frame scratch.
   FlatBuilder statics{0, 0}, world_layer{0, 0}, hud{0, 0};
   std::vector<float> instance_data;
@@ -678,7 +680,7 @@ Image Renderer::render(const sim::Trace& trace, double time_s) {
 void Renderer::render(const sim::Trace& trace, double time_s, Image* out) {
   Impl& m = *impl_;
   if (trace.samples.empty()) throw RenderError("the trace has no samples to render");
-  const SceneState s = make_scene_state(trace, time_s, m.options.trail_s);
+  const SceneState s = m.scene.at(trace, time_s, m.options.trail_s);
   m.make_view(s);
   const double px = m.view.metres_per_pixel;
   if (m.statics.vertices().empty()) m.build_statics(px);

@@ -47,6 +47,8 @@ class Renderer {
 
   // The frame at simulated time t from the records of `trace` at or before t (the trace needs at
   // least one sample and the header this renderer was made for). `out` is resized as needed.
+  // Frames in increasing time apply each mission record once (SceneStateCursor); an earlier time
+  // replays the records from the start.
   void render(const sim::Trace& trace, double time_s, Image* out);
   Image render(const sim::Trace& trace, double time_s);
 

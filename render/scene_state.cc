@@ -1,8 +1,10 @@
-// Scene state from trace records up to t.
+// Scene state from trace records up to t, applied by a cursor that moves forward.
 #include "render/scene_state.h"
 
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
+#include <variant>
 
 namespace flotilla::render {
 
@@ -77,7 +79,91 @@ std::string mode_name(int mode) {
   }
 }
 
-SceneState make_scene_state(const sim::Trace& trace, double time_s, double trail_s) {
+bool SceneStateCursor::follows(const sim::Trace& trace, double time_s) const {
+  if (trace_ != &trace || time_s < time_s_ || next_ > trace.mission.size()) return false;
+  if (next_ == 0) return true;
+  return last_ && *last_ == trace.mission[next_ - 1];
+}
+
+void SceneStateCursor::restart(const sim::Trace& trace) {
+  trace_ = &trace;
+  next_ = 0;
+  last_.reset();
+  boat_names_.clear();
+  for (const sim::TraceBoat& b : trace.header.boats) boat_names_.push_back(b.name);
+  boat_state_.assign(boat_names_.size(), std::nullopt);
+  location_visitor_.assign(trace.header.world.locations.size(), -1);
+  incidents_.clear();
+  operator_clicks_ = 0;
+  last_operator_action_.clear();
+  plans_.clear();
+  plan_places_.clear();
+}
+
+int SceneStateCursor::boat_index(const std::string& name) const {
+  for (std::size_t i = 0; i < boat_names_.size(); ++i) {
+    if (boat_names_[i] == name) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+void SceneStateCursor::apply(const sim::MissionRecord& m) {
+  const auto& locations = trace_->header.world.locations;
+  std::visit(
+      [&](const auto& p) {
+        using T = std::decay_t<decltype(p)>;
+        if constexpr (std::is_same_v<T, sim::LocationVisited>) {
+          long index = p.world_index;
+          if (index < 0 || index >= static_cast<long>(locations.size()) ||
+              (!p.location.empty() &&
+               locations[static_cast<std::size_t>(index)].name != p.location)) {
+            index = -1;
+            for (std::size_t k = 0; k < locations.size(); ++k) {
+              if (locations[k].name == p.location) index = static_cast<long>(k);
+            }
+          }
+          if (index >= 0) location_visitor_[static_cast<std::size_t>(index)] = boat_index(p.boat);
+        } else if constexpr (std::is_same_v<T, sim::OperatorAction>) {
+          operator_clicks_ += p.clicks;
+          last_operator_action_ =
+              p.boat.empty() ? sim::action_text(p) : sim::action_text(p) + " " + p.boat;
+        } else if constexpr (std::is_same_v<T, sim::IncidentBegin>) {
+          incidents_.push_back({p.incident, p.boat, p.number});
+        } else if constexpr (std::is_same_v<T, sim::IncidentEnd>) {
+          std::erase_if(incidents_, [&](const Incident& x) {
+            return x.incident == p.incident && x.boat == p.boat && x.number == p.number;
+          });
+        } else if constexpr (std::is_same_v<T, sim::BoatStateChanged>) {
+          const int b = boat_index(p.boat);
+          if (b >= 0) boat_state_[static_cast<std::size_t>(b)] = sim::to_string(p.state);
+        } else if constexpr (std::is_same_v<T, sim::PlanMarking>) {
+          plan_places_ = p.places;
+        } else if constexpr (std::is_same_v<T, sim::PlanStatusChanged>) {
+          const std::string status = sim::to_string(p.status);
+          auto it = std::find_if(plans_.begin(), plans_.end(),
+                                 [&](const auto& x) { return x.first == p.plan; });
+          if (it == plans_.end()) {
+            plans_.emplace_back(p.plan, status);
+          } else {
+            it->second = status;
+          }
+        }
+        // locations and spn records change nothing on screen.
+      },
+      m.payload);
+}
+
+SceneState SceneStateCursor::at(const sim::Trace& trace, double time_s, double trail_s) {
+  if (!follows(trace, time_s)) restart(trace);
+  time_s_ = time_s;
+  // Mission records up to t, in file order, from where the last frame stopped.
+  const std::size_t first = next_;
+  while (next_ < trace.mission.size() && trace.mission[next_].time_s <= time_s) {
+    apply(trace.mission[next_]);
+    ++next_;
+  }
+  if (next_ != first) last_ = trace.mission[next_ - 1];
+
   SceneState s;
   s.time_s = time_s;
   const sim::TraceSample now = sim::sample_at(trace, time_s);
@@ -96,79 +182,32 @@ SceneState make_scene_state(const sim::Trace& trace, double time_s, double trail
   };
   const std::size_t trail_begin = first_at_or_after(time_s - trail_s);
   const std::size_t trail_end = first_after(time_s);
-  const auto& boats = trace.header.boats;
-  for (std::size_t i = 0; i < boats.size() && i < now.boats.size(); ++i) {
+  for (std::size_t i = 0; i < boat_names_.size() && i < now.boats.size(); ++i) {
     BoatView b;
-    b.name = boats[i].name;
+    b.name = boat_names_[i];
     b.state = now.boats[i];
-    b.state_text = mode_name(b.state.mode);
+    b.state_text = boat_state_[i] ? *boat_state_[i] : mode_name(b.state.mode);
     b.colour = boat_colour(static_cast<int>(i));
     b.trail_begin = std::min(trail_begin, trail_end);
     b.trail_end = trail_end;
     s.boats.push_back(std::move(b));
   }
-  auto boat_index = [&](const std::string& name) {
-    for (std::size_t i = 0; i < boats.size(); ++i) {
-      if (boats[i].name == name) return static_cast<int>(i);
-    }
-    return -1;
-  };
-
-  // Mission records up to t, in file order.
-  const auto& locations = trace.header.world.locations;
-  s.location_visitor.assign(locations.size(), -1);
-  struct Incident {
-    std::string name, boat;
-    double index;
-  };
-  std::vector<Incident> incidents;
-  for (const sim::TraceMissionEvent& m : trace.mission) {
-    if (m.time_s > time_s) break;
-    s.mission = true;
-    if (m.kind == "location_visited") {
-      long index = std::lround(m.value);
-      if (index < 0 || index >= static_cast<long>(locations.size()) ||
-          (!m.detail.empty() && locations[static_cast<std::size_t>(index)].name != m.detail)) {
-        index = -1;
-        for (std::size_t k = 0; k < locations.size(); ++k) {
-          if (locations[k].name == m.detail) index = static_cast<long>(k);
-        }
-      }
-      if (index >= 0) s.location_visitor[static_cast<std::size_t>(index)] = boat_index(m.boat);
-    } else if (m.kind == "operator_action") {
-      s.operator_clicks += static_cast<int>(std::lround(m.value));
-      s.last_operator_action = m.boat.empty() ? m.detail : m.detail + " " + m.boat;
-    } else if (m.kind == "incident_begin") {
-      incidents.push_back({m.detail, m.boat, m.value});
-    } else if (m.kind == "incident_end") {
-      std::erase_if(incidents, [&](const Incident& x) {
-        return x.name == m.detail && x.boat == m.boat && x.index == m.value;
-      });
-    } else if (m.kind == "boat_state") {
-      const int b = boat_index(m.boat);
-      if (b >= 0 && b < static_cast<int>(s.boats.size())) {
-        s.boats[static_cast<std::size_t>(b)].state_text = m.detail;
-      }
-    } else if (m.kind == "plan_marking") {
-      s.plan_places = m.places;
-    } else if (m.kind == "plan_status") {
-      static constexpr std::array<const char*, 3> kStatus = {"running", "completed", "aborted"};
-      const long v = std::lround(m.value);
-      const std::string status =
-          v >= 0 && v < 3 ? kStatus[static_cast<std::size_t>(v)] : "status " + std::to_string(v);
-      auto it = std::find_if(s.plans.begin(), s.plans.end(),
-                             [&](const auto& p) { return p.first == m.detail; });
-      if (it == s.plans.end()) {
-        s.plans.emplace_back(m.detail, status);
-      } else {
-        it->second = status;
-      }
-    }
+  s.location_visitor = location_visitor_;
+  for (const Incident& x : incidents_) {
+    const std::string name = sim::to_string(x.incident);
+    s.incidents.push_back(x.boat.empty() ? name : name + " " + x.boat);
   }
-  for (const Incident& x : incidents) {
-    s.incidents.push_back(x.boat.empty() ? x.name : x.name + " " + x.boat);
-  }
+  s.operator_clicks = operator_clicks_;
+  s.last_operator_action = last_operator_action_;
+  s.plans = plans_;
+  s.plan_places = plan_places_;
+  s.mission = next_ > 0;
   return s;
+}
+
+SceneState make_scene_state(const sim::Trace& trace, double time_s, double trail_s) {
+  SceneStateCursor cursor;
+  return cursor.at(trace, time_s, trail_s);
 }
 
 }  // namespace flotilla::render

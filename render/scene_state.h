@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -40,7 +41,44 @@ struct SceneState {
   bool mission = false;  // the trace has mission records (up to t)
 };
 
-// Requires at least one sample. trail_s: how far back trails reach.
+// Follows a trace forward, frame after frame: each call applies only the mission records since the
+// previous call, so a frame costs the same late in an hour-long trace as early in a short one. A
+// call for an earlier time, for another trace, or after the records seen so far changed, starts
+// again from the first record. A trace that grows (a live run) is followed as it grows.
+class SceneStateCursor {
+ public:
+  // Requires at least one sample. trail_s: how far back trails reach.
+  SceneState at(const sim::Trace& trace, double time_s, double trail_s);
+  // How many mission records have been applied (for tests).
+  std::size_t records_applied() const { return next_; }
+
+ private:
+  struct Incident {
+    sim::IncidentKind incident;
+    std::string boat;
+    int number;
+  };
+  bool follows(const sim::Trace& trace, double time_s) const;
+  void restart(const sim::Trace& trace);
+  void apply(const sim::MissionRecord& m);
+  int boat_index(const std::string& name) const;
+
+  const sim::Trace* trace_ = nullptr;
+  std::size_t next_ = 0;                    // first mission record not applied yet
+  double time_s_ = 0.0;                     // of the last call
+  std::optional<sim::MissionRecord> last_;  // the last record applied (to notice another trace)
+  // What the records so far say.
+  std::vector<std::string> boat_names_;
+  std::vector<std::optional<std::string>> boat_state_;  // per boat, when a record gave one
+  std::vector<int> location_visitor_;
+  std::vector<Incident> incidents_;
+  int operator_clicks_ = 0;
+  std::string last_operator_action_;
+  std::vector<std::pair<std::string, std::string>> plans_;
+  std::vector<std::pair<std::string, int>> plan_places_;
+};
+
+// The state at t from the start of the trace (a fresh cursor). Requires at least one sample.
 SceneState make_scene_state(const sim::Trace& trace, double time_s, double trail_s);
 
 // "idle", "goto", "path", "station" for the trace's mode numbers.

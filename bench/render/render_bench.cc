@@ -46,9 +46,8 @@ sim::Trace lake_trace(int boats) {
     }
     t.samples.push_back(std::move(s));
   }
-  t.mission.push_back({0, 0.0, "plan_status", "", "survey", 0, {}});
-  t.mission.push_back(
-      {0, 0.0, "plan_marking", "", "", 0, {{"survey/visit", boats}, {"survey/done", 0}}});
+  t.mission.push_back({0, 0.0, sim::PlanStatusChanged{"survey", sim::PlanRunStatus::kRunning}});
+  t.mission.push_back({0, 0.0, sim::PlanMarking{{{"survey/visit", boats}, {"survey/done", 0}}}});
   return t;
 }
 

@@ -10,8 +10,8 @@ int LocationIndex::find(const Vec2& p) const {
   return -1;
 }
 
-BoatProxy::BoatProxy(int boat, const planning::PathPlanner& planner, const LocationIndex& locations,
-                     ProxyConfig config)
+BoatProxy::BoatProxy(BoatIndex boat, const planning::PathPlanner& planner,
+                     const LocationIndex& locations, ProxyConfig config)
     : boat_(boat), planner_(&planner), locations_(&locations), config_(config) {}
 
 std::optional<ArrivalReply> BoatProxy::execute_path(sim::Simulation& sim, const Order& order,
@@ -47,11 +47,11 @@ std::optional<ArrivalReply> BoatProxy::follow_known(sim::Simulation& sim, int k,
   if (known.next >= known.points.size()) {
     order_.kind = OrderKind::kNone;
     following_ = -1;
-    sim.stop(boat_);
+    sim.stop(boat_.value);
     return ArrivalReply{order.run, order.cause};
   }
   std::vector<Vec2> waypoints;
-  const Vec2 here = sim.kinematics(boat_).position_m.head<2>();
+  const Vec2 here = sim.kinematics(boat_.value).position_m.head<2>();
   const Vec2& first = known.points[known.next];
   if (auto leg = planner_->plan(here, first); leg && leg->size() > 1) {
     for (std::size_t i = 0; i + 1 < leg->size(); ++i) {
@@ -65,7 +65,7 @@ std::optional<ArrivalReply> BoatProxy::follow_known(sim::Simulation& sim, int k,
   }
   std::optional<double> speed;
   if (config_.speed_mps > 0.0) speed = config_.speed_mps;
-  sim.follow_path(boat_, std::move(waypoints), speed, config_.arrival_radius_m);
+  sim.follow_path(boat_.value, std::move(waypoints), speed, config_.arrival_radius_m);
   return std::nullopt;
 }
 
@@ -74,13 +74,13 @@ void BoatProxy::go_to(sim::Simulation& sim, const Order& order, const Vec2& poin
   order_.kind = OrderKind::kGoto;
   following_ = -1;
   origin_.clear();
-  const Vec2 here = sim.kinematics(boat_).position_m.head<2>();
+  const Vec2 here = sim.kinematics(boat_.value).position_m.head<2>();
   std::vector<Vec2> waypoints{point};
   if (auto leg = planner_->plan(here, point)) waypoints = *leg;
   origin_.assign(waypoints.size(), -1);
   std::optional<double> speed;
   if (config_.speed_mps > 0.0) speed = config_.speed_mps;
-  sim.follow_path(boat_, std::move(waypoints), speed, config_.arrival_radius_m);
+  sim.follow_path(boat_.value, std::move(waypoints), speed, config_.arrival_radius_m);
 }
 
 void BoatProxy::station_keep(sim::Simulation& sim, const Order& order, const Vec2& point,
@@ -89,7 +89,7 @@ void BoatProxy::station_keep(sim::Simulation& sim, const Order& order, const Vec
   order_.kind = OrderKind::kStation;
   following_ = -1;
   origin_.clear();
-  sim.station_keep(boat_, point, radius_m);
+  sim.station_keep(boat_.value, point, radius_m);
 }
 
 void BoatProxy::stop(sim::Simulation& sim, const Order& order) {
@@ -97,7 +97,7 @@ void BoatProxy::stop(sim::Simulation& sim, const Order& order) {
   order_.kind = OrderKind::kStopped;
   following_ = -1;  // the known path keeps its progress; resume() continues it
   origin_.clear();
-  sim.stop(boat_);
+  sim.stop(boat_.value);
 }
 
 int BoatProxy::on_waypoint_reached(int index) {

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "engine/core/geometry.h"
+#include "engine/mission/mission_ids.h"
 #include "engine/planning/path_planner.h"
 #include "engine/sim/simulation.h"
 #include "engine/spn/token.h"
@@ -21,7 +22,7 @@ enum class OrderKind { kNone, kPath, kGoto, kStation, kStopped };
 // place that sent it (for the boat's mission state).
 struct Order {
   OrderKind kind = OrderKind::kNone;
-  int run = -1;
+  RunIndex run;
   spn::OutputId cause = 0;
   std::string plan;
   std::string place;
@@ -29,7 +30,7 @@ struct Order {
 
 // A finished path or goto: the reply the plan run is owed.
 struct ArrivalReply {
-  int run = -1;
+  RunIndex run;
   spn::OutputId cause = 0;
 };
 
@@ -51,10 +52,10 @@ struct ProxyConfig {
 
 class BoatProxy {
  public:
-  BoatProxy(int boat, const planning::PathPlanner& planner, const LocationIndex& locations,
+  BoatProxy(BoatIndex boat, const planning::PathPlanner& planner, const LocationIndex& locations,
             ProxyConfig config);
 
-  int boat() const { return boat_; }
+  BoatIndex boat() const { return boat_; }
   const Order& order() const { return order_; }
 
   // --- Orders (the boat is commanded at once). An order that is already done (a path whose every
@@ -88,7 +89,7 @@ class BoatProxy {
   // boat is; the reply at once when nothing is left.
   std::optional<ArrivalReply> follow_known(sim::Simulation& sim, int k, const Order& order);
 
-  int boat_;
+  BoatIndex boat_;
   const planning::PathPlanner* planner_;
   const LocationIndex* locations_;
   ProxyConfig config_;

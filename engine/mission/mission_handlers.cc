@@ -23,20 +23,20 @@ std::vector<Vec2> to_path(const std::vector<spn::Point>& points) {
 }  // namespace
 
 std::vector<std::pair<spn::ProxyId, Vec2>> MissionRun::token_positions(
-    int run, const spn::OutputEvent& ev) const {
+    RunIndex run, const spn::OutputEvent& ev) const {
   std::vector<std::pair<spn::ProxyId, Vec2>> out;
   for (const spn::Token& t : ev.tokens) {
     if (t.kind != spn::TokenKind::kProxy) continue;
-    const int boat = boat_of(run, t.proxy);
-    if (boat < 0) continue;
+    const std::optional<BoatIndex> boat = boat_of(run, t.proxy);
+    if (!boat) continue;
     const bool seen =
         std::any_of(out.begin(), out.end(), [&](const auto& e) { return e.first == t.proxy; });
-    if (!seen) out.emplace_back(t.proxy, boat_position(boat));
+    if (!seen) out.emplace_back(t.proxy, boat_position(*boat));
   }
   return out;
 }
 
-Order MissionRun::order_from(int run, const spn::OutputEvent& ev) const {
+Order MissionRun::order_from(RunIndex run, const spn::OutputEvent& ev) const {
   Order o;
   o.run = run;
   o.cause = ev.id;
@@ -45,18 +45,18 @@ Order MissionRun::order_from(int run, const spn::OutputEvent& ev) const {
   return o;
 }
 
-void MissionRun::register_handlers(int run) {
-  spn::Runtime& rt = *runs_[static_cast<std::size_t>(run)]->runtime;
+void MissionRun::register_handlers(RunIndex run) {
+  spn::Runtime& rt = *runs_.at(run).runtime;
 
   // --- Orders to the boats: every proxy token that entered the place carries them out.
   auto for_each_boat = [this, run](const spn::OutputEvent& ev, const auto& fn) {
     for (const auto& [proxy, position] : token_positions(run, ev)) {
-      fn(proxy, boat_of(run, proxy));
+      fn(proxy, boat_of(run, proxy).value());
     }
   };
   rt.on_output("ProxyExecutePath", [this, run, for_each_boat](const spn::OutputEvent& ev) {
     const spn::Value* paths = field_value(ev, "paths");
-    for_each_boat(ev, [&](spn::ProxyId proxy, int boat) {
+    for_each_boat(ev, [&](spn::ProxyId proxy, BoatIndex boat) {
       std::vector<Vec2> path;
       if (paths) {
         const auto it = paths->as_proxy_paths().find(proxy);
@@ -66,40 +66,37 @@ void MissionRun::register_handlers(int run) {
         post(run, proxy_reply("ProxyPathCompleted", ev.id, proxy));
         return;
       }
-      reply_arrival(
-          proxies_[static_cast<std::size_t>(boat)].execute_path(sim_, order_from(run, ev), path),
-          boat);
+      reply_arrival(mission_of(boat).proxy.execute_path(sim_, order_from(run, ev), path), boat);
     });
   });
   rt.on_output("ProxyGotoPoint", [this, run, for_each_boat](const spn::OutputEvent& ev) {
     const spn::Value* point = field_value(ev, "point");
-    for_each_boat(ev, [&](spn::ProxyId /*proxy*/, int boat) {
+    for_each_boat(ev, [&](spn::ProxyId /*proxy*/, BoatIndex boat) {
       const Vec2 target = point ? to_vec2(point->as_point()) : boat_position(boat);
-      proxies_[static_cast<std::size_t>(boat)].go_to(sim_, order_from(run, ev), target);
+      mission_of(boat).proxy.go_to(sim_, order_from(run, ev), target);
     });
   });
   rt.on_output("ProxyResumePath", [this, run, for_each_boat](const spn::OutputEvent& ev) {
-    for_each_boat(ev, [&](spn::ProxyId /*proxy*/, int boat) {
-      reply_arrival(proxies_[static_cast<std::size_t>(boat)].resume(sim_, order_from(run, ev)),
-                    boat);
+    for_each_boat(ev, [&](spn::ProxyId /*proxy*/, BoatIndex boat) {
+      reply_arrival(mission_of(boat).proxy.resume(sim_, order_from(run, ev)), boat);
     });
   });
   rt.on_output("ProxyStationKeep", [this, run, for_each_boat](const spn::OutputEvent& ev) {
     const spn::Value* point = field_value(ev, "point");
     const spn::Value* radius = field_value(ev, "radius_m");
-    for_each_boat(ev, [&](spn::ProxyId /*proxy*/, int boat) {
+    for_each_boat(ev, [&](spn::ProxyId /*proxy*/, BoatIndex boat) {
       // No point: hold where the boat's last path ended (its own point), else where it is.
-      const BoatProxy& proxy = proxies_[static_cast<std::size_t>(boat)];
+      BoatProxy& proxy = mission_of(boat).proxy;
       const Vec2 target =
           point ? to_vec2(point->as_point()) : proxy.last_path_end().value_or(boat_position(boat));
       std::optional<double> r;
       if (radius && radius->as_double() > 0.0) r = radius->as_double();
-      proxies_[static_cast<std::size_t>(boat)].station_keep(sim_, order_from(run, ev), target, r);
+      proxy.station_keep(sim_, order_from(run, ev), target, r);
     });
   });
   rt.on_output("ProxyEmergencyAbort", [this, run, for_each_boat](const spn::OutputEvent& ev) {
-    for_each_boat(ev, [&](spn::ProxyId /*proxy*/, int boat) {
-      proxies_[static_cast<std::size_t>(boat)].stop(sim_, order_from(run, ev));
+    for_each_boat(ev, [&](spn::ProxyId /*proxy*/, BoatIndex boat) {
+      mission_of(boat).proxy.stop(sim_, order_from(run, ev));
     });
   });
 
@@ -156,7 +153,7 @@ void MissionRun::register_handlers(int run) {
     const spn::Value* duration = field_value(ev, "duration_s");
     const double due = sim_.time_s() + (duration ? std::max(0.0, duration->as_double()) : 0.0);
     for (const auto& [proxy, position] : token_positions(run, ev)) {
-      swaps_.push_back(PendingSwap{boat_of(run, proxy), due});
+      swaps_.push_back(PendingSwap{boat_of(run, proxy).value(), due});
     }
   });
 }

@@ -39,12 +39,12 @@ class SimulatedOperator {
                     std::vector<AlarmWindow> alarms);
 
   // --- What it is shown (called from the runtimes' handlers: it only remembers).
-  void on_offer(int run, const spn::OutputEvent& event);
+  void on_offer(RunIndex run, const spn::OutputEvent& event);
   // --- What it notices.
-  void on_battery_critical(int boat);
-  void on_recharged(int boat);
-  void on_area(int boat, bool inside);
-  void on_run_finished(int run);
+  void on_battery_critical(BoatIndex boat);
+  void on_recharged(BoatIndex boat);
+  void on_area(BoatIndex boat, bool inside);
+  void on_run_finished(RunIndex run);
 
   // Acts on everything due now. Returns true when it did something (the caller then lets the plan
   // runtimes process what it posted and calls again).
@@ -57,33 +57,35 @@ class SimulatedOperator {
 
  private:
   struct Offer {
-    int run = 0;
+    RunIndex run;
     spn::OutputId cause = 0;
-    std::string kind;  // select_boats, create_locations
+    sim::OperatorActionKind answer = sim::OperatorActionKind::kSelectBoats;  // or create_locations
     double seen_s = 0.0;
   };
   struct Alarm {
     AlarmWindow window;
     bool begun = false, triggered = false, ended = false;
-    int assemble_run = -1;  // standard models
+    std::optional<RunIndex> assemble_run;  // standard models
   };
   struct Pullout {
-    int boat = -1;
+    BoatIndex boat;
     double seen_s = 0.0;
     bool handled = false;
-    int recharge_run = -1;  // standard models
+    bool over = false;                     // the battery is full again
+    std::optional<RunIndex> recharge_run;  // standard models
   };
 
   bool due(double seen_s) const;
-  void act(const std::string& action, int clicks, int boat = -1);
-  void incident(const char* kind, const char* name, int boat, double index);
+  void act(sim::OperatorActionKind action, int clicks, std::optional<BoatIndex> boat = {},
+           const std::string& argument = "");
+  void incident(bool begins, sim::IncidentKind kind, std::optional<BoatIndex> boat, int number);
   bool answer_offers();
   bool handle_alarms();
   bool handle_pullouts();
   bool handle_danger();
   bool handle_station();
   bool maybe_restart();
-  std::vector<int> available_boats() const;
+  std::vector<BoatIndex> available_boats() const;
   bool main_blocked() const;  // standard models: something keeps the plan from restarting
 
   const MissionSpec& spec_;
@@ -91,14 +93,14 @@ class SimulatedOperator {
   std::vector<Alarm> alarms_state_;
   std::vector<AlarmWindow> alarms_;
   std::vector<Offer> offers_;
-  std::map<std::pair<int, std::string>, spn::OutputId> proxy_offers_;  // (run, name) -> cause
+  std::map<std::pair<RunIndex, std::string>, spn::OutputId> proxy_offers_;  // (run, name) -> cause
   std::vector<Pullout> pullouts_;
-  std::set<int> away_;        // boats out of the team (standard models: recharging)
-  std::set<int> inside_;      // boats inside the dangerous area
-  std::set<int> traversing_;  // boats sent to the traverse sub-mission (interrupt models)
+  std::set<BoatIndex> away_;        // boats out of the team (standard models: recharging)
+  std::set<BoatIndex> inside_;      // boats inside the dangerous area
+  std::set<BoatIndex> traversing_;  // boats sent to the traverse sub-mission (interrupt models)
   bool danger_active_ = false;
   int danger_count_ = 0;
-  int traverse_run_ = -1;  // standard models
+  std::optional<RunIndex> traverse_run_;  // standard models
   bool started_ = false;
   bool station_moved_ = false;
   int clicks_ = 0;

@@ -2,7 +2,7 @@
 # The trace records and reader are their own library (flotilla::trace, no Bullet), so the renderer
 # can play traces back without linking the physics.
 flotilla_library(trace
-  SOURCES trace_format.cc trace_reader.cc
+  SOURCES sim_event.cc mission_record.cc trace_format.cc trace_reader.cc
   PUBLIC_DEPS flotilla::core
   PRIVATE_DEPS nlohmann_json::nlohmann_json)
 flotilla_library(sim

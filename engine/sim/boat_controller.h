@@ -20,9 +20,9 @@ enum class ControlMode { kIdle, kGoto, kPath, kStationKeep };
 const char* to_string(ControlMode m);
 
 enum class ControlEventKind {
-  kWaypointReached,  // value = waypoint index
-  kPathCompleted,
-  kGotoReached,
+  kWaypointReached,  // index: the waypoint's
+  kPathCompleted,    // index: the number of waypoints of the path
+  kGotoReached,      // index: 1
   kStationEngaged,   // station keeping switched the motors on (drifted out)
   kStationReleased,  // ... and off again (back near the point)
 };

@@ -7,36 +7,6 @@
 
 namespace flotilla::sim {
 
-const char* to_string(SimEventKind k) {
-  switch (k) {
-    case SimEventKind::kCommand:
-      return "Command";
-    case SimEventKind::kWaypointReached:
-      return "WaypointReached";
-    case SimEventKind::kPathCompleted:
-      return "PathCompleted";
-    case SimEventKind::kGotoReached:
-      return "GotoReached";
-    case SimEventKind::kStationEngaged:
-      return "StationKeepEngaged";
-    case SimEventKind::kStationReleased:
-      return "StationKeepReleased";
-    case SimEventKind::kBatteryLow:
-      return "BatteryLow";
-    case SimEventKind::kBatteryCritical:
-      return "BatteryCritical";
-    case SimEventKind::kBatteryEmpty:
-      return "BatteryEmpty";
-    case SimEventKind::kBatteryRecharged:
-      return "BatteryRecharged";
-    case SimEventKind::kCollisionBoat:
-      return "CollisionBoat";
-    case SimEventKind::kCollisionShore:
-      return "CollisionShore";
-  }
-  return "Event";
-}
-
 struct Simulation::BoatRuntime {
   std::shared_ptr<const model::BoatModel> model;
   BoatController controller;
@@ -80,6 +50,20 @@ SimEventKind event_kind(BatteryEventKind k) {
       return SimEventKind::kBatteryEmpty;
   }
   return SimEventKind::kBatteryLow;
+}
+
+SimEventPayload control_payload(const ControlEvent& e) {
+  switch (e.kind) {
+    case ControlEventKind::kWaypointReached:
+      return WaypointReached{e.index};
+    case ControlEventKind::kPathCompleted:
+    case ControlEventKind::kGotoReached:
+      return PathEnded{e.index};
+    case ControlEventKind::kStationEngaged:
+    case ControlEventKind::kStationReleased:
+      break;
+  }
+  return {};
 }
 
 }  // namespace
@@ -128,8 +112,8 @@ Simulation::Simulation(world::ScenarioSpec scenario,
 
 Simulation::~Simulation() = default;
 
-void Simulation::emit(int boat, SimEventKind kind, std::string detail, double value) {
-  events_.push_back(SimEvent{tick_, time_s(), boat, kind, std::move(detail), value});
+void Simulation::emit(int boat, SimEventKind kind, SimEventPayload payload) {
+  events_.emplace_back(tick_, time_s(), boat, kind, std::move(payload));
 }
 
 void Simulation::follow_path(int boat, std::vector<Vec2> waypoints, std::optional<double> speed_mps,
@@ -137,31 +121,31 @@ void Simulation::follow_path(int boat, std::vector<Vec2> waypoints, std::optiona
   const std::size_t n = waypoints.size();
   boats_.at(static_cast<std::size_t>(boat))
       .controller.follow_path(std::move(waypoints), speed_mps, radius_m);
-  emit(boat, SimEventKind::kCommand, "path", static_cast<double>(n));
+  emit(boat, SimEventKind::kCommand, CommandStarted{CommandKind::kPath, static_cast<int>(n)});
 }
 
 void Simulation::go_to(int boat, const Vec2& point, std::optional<double> speed_mps,
                        std::optional<double> radius_m) {
   boats_.at(static_cast<std::size_t>(boat)).controller.go_to(point, speed_mps, radius_m);
-  emit(boat, SimEventKind::kCommand, "goto");
+  emit(boat, SimEventKind::kCommand, CommandStarted{CommandKind::kGoto});
 }
 
 void Simulation::station_keep(int boat, const Vec2& point, std::optional<double> radius_m) {
   boats_.at(static_cast<std::size_t>(boat)).controller.station_keep(point, radius_m);
-  emit(boat, SimEventKind::kCommand, "station_keep");
+  emit(boat, SimEventKind::kCommand, CommandStarted{CommandKind::kStationKeep});
 }
 
 void Simulation::stop(int boat) {
   boats_.at(static_cast<std::size_t>(boat)).controller.stop();
   world_->set_command(boat, {});
-  emit(boat, SimEventKind::kCommand, "stop");
+  emit(boat, SimEventKind::kCommand, CommandStarted{CommandKind::kStop});
 }
 
 void Simulation::recharge(int boat, double fraction) {
   BoatRuntime& b = boats_.at(static_cast<std::size_t>(boat));
   b.battery.recharge(fraction);
   world_->set_powered(boat, !b.battery.empty());
-  emit(boat, SimEventKind::kBatteryRecharged, {}, b.battery.level());
+  emit(boat, SimEventKind::kBatteryRecharged, BatteryLevel{b.battery.level()});
 }
 
 void Simulation::apply_due_commands() {
@@ -204,28 +188,28 @@ void Simulation::control_step() {
 
     b.battery_events.clear();
     b.battery.update(moved, world_->actuator_state(id).electrical_power_w, b.battery_events);
-    for (const BatteryEvent& e : b.battery_events) emit(id, event_kind(e.kind), {}, e.level);
+    for (const BatteryEvent& e : b.battery_events) {
+      emit(id, event_kind(e.kind), BatteryLevel{e.level});
+    }
     world_->set_powered(id, !b.battery.empty());
 
     b.control_events.clear();
     const physics::ActuatorCommand cmd = b.controller.update(k, period, b.control_events);
     for (const ControlEvent& e : b.control_events) {
       if (e.kind == ControlEventKind::kWaypointReached) ++b.stats.waypoints_reached;
-      emit(id, event_kind(e.kind), {}, e.index);
+      emit(id, event_kind(e.kind), control_payload(e));
     }
     world_->set_command(id, cmd);
   }
 }
 
-void Simulation::record_mission_event(TraceMissionEvent event) {
-  event.tick = tick_;
-  event.time_s = time_s();
-  mission_events_.push_back(std::move(event));
+void Simulation::record_mission(MissionPayload payload) {
+  mission_records_.push_back(MissionRecord{tick_, time_s(), std::move(payload)});
 }
 
 void Simulation::step() {
   events_.clear();
-  mission_events_.clear();
+  mission_records_.clear();
   // 1. Scripted commands due at this tick.
   apply_due_commands();
   // 2. Plan hook, batteries and controllers at the control rate.
@@ -239,10 +223,10 @@ void Simulation::step() {
     if (c.other >= 0) {
       boats_[static_cast<std::size_t>(c.boat)].stats.collisions++;
       boats_[static_cast<std::size_t>(c.other)].stats.collisions++;
-      emit(c.boat, SimEventKind::kCollisionBoat, world_->boat_name(c.other));
+      emit(c.boat, SimEventKind::kCollisionBoat, Contact{world_->boat_name(c.other)});
     } else {
       boats_[static_cast<std::size_t>(c.boat)].stats.collisions++;
-      emit(c.boat, SimEventKind::kCollisionShore, world_->static_name(-1 - c.other));
+      emit(c.boat, SimEventKind::kCollisionShore, Contact{world_->static_name(-1 - c.other)});
     }
   }
   for (StepObserver* o : observers_) o->on_step(*this, events_);

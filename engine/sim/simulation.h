@@ -102,9 +102,9 @@ class Simulation {
   const std::vector<SimEvent>& last_events() const { return events_; }
 
   // Records of the mission layer for this tick (stamped with the current tick and time); observers
-  // read them after the tick with last_mission_events(), like last_events().
-  void record_mission_event(TraceMissionEvent event);
-  const std::vector<TraceMissionEvent>& last_mission_events() const { return mission_events_; }
+  // read them after the tick with last_mission_records(), like last_events().
+  void record_mission(MissionPayload payload);
+  const std::vector<MissionRecord>& last_mission_records() const { return mission_records_; }
 
   // Every number of the dynamic state, and its FNV-1a hash (determinism checks).
   void append_state(std::vector<double>& out) const;
@@ -114,7 +114,7 @@ class Simulation {
   struct BoatRuntime;
   void apply_due_commands();
   void control_step();
-  void emit(int boat, SimEventKind kind, std::string detail = {}, double value = 0.0);
+  void emit(int boat, SimEventKind kind, SimEventPayload payload = {});
 
   world::ScenarioSpec scenario_;
   SimulationOptions options_;
@@ -129,7 +129,7 @@ class Simulation {
   std::vector<BoatRuntime> boats_;
   std::size_t next_command_ = 0;
   std::vector<SimEvent> events_;
-  std::vector<TraceMissionEvent> mission_events_;
+  std::vector<MissionRecord> mission_records_;
   ControlHook* hook_ = nullptr;
   std::vector<StepObserver*> observers_;
 };

@@ -309,33 +309,94 @@ TraceSample sample_at(const Trace& trace, double time_s) {
   return out;
 }
 
-json mission_event_to_json(const TraceMissionEvent& e) {
-  json j = {{"type", "mission"}, {"tick", e.tick}, {"t", e.time_s}, {"kind", e.kind}};
-  if (!e.boat.empty()) j["boat"] = e.boat;
-  if (!e.detail.empty()) j["detail"] = e.detail;
-  if (e.value != 0.0) j["value"] = e.value;
-  if (!e.places.empty()) {
-    json places = json::array();
-    for (const auto& [place, tokens] : e.places) places.push_back(json::array({place, tokens}));
-    j["places"] = std::move(places);
+namespace {
+
+[[noreturn]] void bad_event(const json& j, const std::string& kind, const std::string& what) {
+  throw json::other_error::create(504, "event '" + kind + "': " + what, &j);
+}
+
+int event_integer(const json& j, const std::string& kind, double v) {
+  if (!(std::floor(v) == v) || std::abs(v) > 2147483647.0) {
+    bad_event(j, kind, "value " + json(v).dump() + " is not an integer");
   }
+  return static_cast<int>(v);
+}
+
+}  // namespace
+
+json sim_event_to_json(const SimEvent& e, const std::string& boat_name) {
+  json j = {{"type", "event"},
+            {"tick", e.tick},
+            {"t", e.time_s},
+            {"boat", boat_name},
+            {"kind", to_string(e.kind)}};
+  std::string detail;
+  double value = 0.0;
+  std::visit(
+      [&](const auto& p) {
+        using T = std::decay_t<decltype(p)>;
+        if constexpr (std::is_same_v<T, CommandStarted>) {
+          detail = to_string(p.command);
+          value = static_cast<double>(p.waypoints);
+        } else if constexpr (std::is_same_v<T, WaypointReached>) {
+          value = static_cast<double>(p.index);
+        } else if constexpr (std::is_same_v<T, PathEnded>) {
+          value = static_cast<double>(p.waypoints);
+        } else if constexpr (std::is_same_v<T, BatteryLevel>) {
+          value = p.level;
+        } else if constexpr (std::is_same_v<T, Contact>) {
+          detail = p.other;
+        }
+      },
+      e.payload);
+  if (!detail.empty()) j["detail"] = detail;
+  if (value != 0.0) j["value"] = value;
   return j;
 }
 
-TraceMissionEvent mission_event_from_json(const json& j) {
-  TraceMissionEvent e;
-  e.tick = j.at("tick").get<std::int64_t>();
-  e.time_s = j.at("t").get<double>();
-  e.kind = j.at("kind").get<std::string>();
-  e.boat = j.value("boat", std::string());
-  e.detail = j.value("detail", std::string());
-  e.value = j.value("value", 0.0);
-  if (j.contains("places")) {
-    for (const auto& p : j.at("places")) {
-      e.places.emplace_back(p.at(0).get<std::string>(), p.at(1).get<int>());
-    }
+std::optional<SimEvent> sim_event_from_json(const json& j, const std::vector<TraceBoat>& boats) {
+  const std::string name = j.at("kind").get<std::string>();
+  const std::optional<SimEventKind> kind = sim_event_kind_from_string(name);
+  if (!kind) return std::nullopt;  // a kind of a later writer: ignored (docs/trace-format.md)
+  const std::string boat = j.at("boat").get<std::string>();
+  int index = -1;
+  for (std::size_t i = 0; i < boats.size(); ++i) {
+    if (boats[i].name == boat) index = static_cast<int>(i);
   }
-  return e;
+  if (index < 0 && !boat.empty()) bad_event(j, name, "unknown boat '" + boat + "'");
+  const std::string detail = j.value("detail", std::string());
+  const double value = j.value("value", 0.0);
+  SimEventPayload payload;
+  switch (*kind) {
+    case SimEventKind::kCommand: {
+      const std::optional<CommandKind> c = command_kind_from_string(detail);
+      if (!c) bad_event(j, name, "unknown command '" + detail + "'");
+      payload = CommandStarted{*c, event_integer(j, name, value)};
+      break;
+    }
+    case SimEventKind::kWaypointReached:
+      payload = WaypointReached{event_integer(j, name, value)};
+      break;
+    case SimEventKind::kPathCompleted:
+    case SimEventKind::kGotoReached:
+      payload = PathEnded{event_integer(j, name, value)};
+      break;
+    case SimEventKind::kStationEngaged:
+    case SimEventKind::kStationReleased:
+      break;
+    case SimEventKind::kBatteryLow:
+    case SimEventKind::kBatteryCritical:
+    case SimEventKind::kBatteryEmpty:
+    case SimEventKind::kBatteryRecharged:
+      payload = BatteryLevel{value};
+      break;
+    case SimEventKind::kCollisionBoat:
+    case SimEventKind::kCollisionShore:
+      payload = Contact{detail};
+      break;
+  }
+  return SimEvent(j.at("tick").get<std::int64_t>(), j.at("t").get<double>(), index, *kind,
+                  std::move(payload));
 }
 
 }  // namespace flotilla::sim

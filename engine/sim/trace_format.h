@@ -10,6 +10,8 @@
 #include <utility>
 #include <vector>
 
+#include "engine/sim/mission_record.h"
+#include "engine/sim/sim_event.h"
 #include "engine/world/world_spec.h"
 
 namespace flotilla::sim {
@@ -59,29 +61,6 @@ struct TraceSample {
   std::vector<TraceBoatState> boats;
 };
 
-struct TraceEvent {
-  std::int64_t tick = 0;
-  double time_s = 0.0;
-  std::string boat;  // "" for events of no boat
-  std::string kind;
-  std::string detail;
-  double value = 0.0;
-};
-
-// A record of the mission layer (engine/mission): locations visited, operator actions, incidents,
-// boats' mission states, plan markings and plan records. Kinds and fields: docs/trace-format.md.
-struct TraceMissionEvent {
-  std::int64_t tick = 0;
-  double time_s = 0.0;
-  std::string kind;    // location_visited, operator_action, incident_begin, ... (see the doc)
-  std::string boat;    // "" when the record is about no single boat
-  std::string detail;  // text, meaning by kind
-  double value = 0.0;  // number, meaning by kind
-  std::vector<std::pair<std::string, int>> places;  // plan_marking: "plan/place" -> tokens
-
-  friend bool operator==(const TraceMissionEvent&, const TraceMissionEvent&) = default;
-};
-
 struct TraceEnd {
   std::int64_t tick = 0;
   double time_s = 0.0;
@@ -91,10 +70,10 @@ struct TraceEnd {
 struct Trace {
   TraceHeader header;
   std::vector<TraceSample> samples;
-  std::vector<TraceEvent> events;
-  std::vector<TraceMissionEvent> mission;  // in file order
-  std::optional<TraceEnd> end;  // absent when the run was killed before it could finish
-  bool truncated = false;       // the last line was incomplete and was ignored
+  std::vector<SimEvent> events;        // boat: index into header.boats (-1 for none)
+  std::vector<MissionRecord> mission;  // in file order (kinds this build does not know skipped)
+  std::optional<TraceEnd> end;         // absent when the run was killed before it could finish
+  bool truncated = false;              // the last line was incomplete and was ignored
 };
 
 // Boat states at time t, linearly interpolated between the two samples around t (angles along the

@@ -59,16 +59,9 @@ Trace parse_trace(const std::string& text, const std::string& path) {
         }
         trace.samples.push_back(std::move(s));
       } else if (type == "event") {
-        TraceEvent e;
-        e.tick = j.at("tick").get<std::int64_t>();
-        e.time_s = j.at("t").get<double>();
-        e.boat = j.at("boat").get<std::string>();
-        e.kind = j.at("kind").get<std::string>();
-        e.detail = j.value("detail", std::string());
-        e.value = j.value("value", 0.0);
-        trace.events.push_back(std::move(e));
+        if (auto e = sim_event_from_json(j, trace.header.boats)) trace.events.push_back(*e);
       } else if (type == "mission") {
-        trace.mission.push_back(mission_event_from_json(j));
+        if (auto m = mission_record_from_json(j)) trace.mission.push_back(std::move(*m));
       } else if (type == "end") {
         trace.end = TraceEnd{j.at("tick").get<std::int64_t>(), j.at("t").get<double>(),
                              j.at("reason").get<std::string>()};

@@ -90,17 +90,10 @@ void TraceWriter::write_sample(const Simulation& sim) {
 void TraceWriter::on_step(const Simulation& sim, const std::vector<SimEvent>& events) {
   if (finished_) return;
   for (const SimEvent& e : events) {
-    json j = {{"type", "event"},
-              {"tick", e.tick},
-              {"t", e.time_s},
-              {"boat", e.boat >= 0 ? sim.boat_name(e.boat) : std::string()},
-              {"kind", to_string(e.kind)}};
-    if (!e.detail.empty()) j["detail"] = e.detail;
-    if (e.value != 0.0) j["value"] = e.value;
-    write_line(j.dump());
+    write_line(sim_event_to_json(e, e.boat >= 0 ? sim.boat_name(e.boat) : std::string()).dump());
   }
-  for (const TraceMissionEvent& e : sim.last_mission_events()) {
-    write_line(mission_event_to_json(e).dump());
+  for (const MissionRecord& r : sim.last_mission_records()) {
+    write_line(mission_record_to_json(r).dump());
   }
   if (sim.tick() % record_divisor_ == 0) write_sample(sim);
 }

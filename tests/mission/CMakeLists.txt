@@ -4,5 +4,6 @@ flotilla_test(mission_tests
   SOURCES mission_alarm_test.cc mission_pullout_test.cc mission_danger_test.cc
           mission_standard_test.cc station_keep_test.cc mission_determinism_test.cc
           mission_loader_error_test.cc boat_proxy_test.cc operator_schedule_test.cc
-          mission_observation_test.cc mission_reassign_test.cc
+          mission_observation_test.cc mission_reassign_test.cc simulated_operator_test.cc
+          mission_trace_test.cc
   DEPS flotilla::mission nlohmann_json::nlohmann_json)

@@ -20,7 +20,7 @@ struct ProxyFixture {
         sim(scenario, default_models(scenario)),
         planner(scenario.world),
         locations({{40.0, 0.0}, {80.0, 0.0}, {120.0, 0.0}}),
-        proxy(0, planner, locations, ProxyConfig{1.5, 3.0}) {}
+        proxy(BoatIndex{0}, planner, locations, ProxyConfig{1.5, 3.0}) {}
   // Steps until the boat's path or goto ends, feeding its events to the proxy; returns the
   // locations it visited and sets `reply`.
   std::vector<int> follow(double max_s, std::optional<ArrivalReply>& reply) {
@@ -30,7 +30,7 @@ struct ProxyFixture {
       sim.step();
       for (const sim::SimEvent& e : sim.last_events()) {
         if (e.kind == sim::SimEventKind::kWaypointReached) {
-          if (int loc = proxy.on_waypoint_reached(static_cast<int>(e.value)); loc >= 0) {
+          if (int loc = proxy.on_waypoint_reached(e.as<sim::WaypointReached>().index); loc >= 0) {
             visited.push_back(loc);
           }
         } else if (e.kind == sim::SimEventKind::kPathCompleted) {
@@ -58,24 +58,24 @@ TEST(BoatProxy, StoppedPathResumesAtTheFirstUnreachedWaypoint) {
     f.sim.step();
     for (const sim::SimEvent& e : f.sim.last_events()) {
       if (e.kind == sim::SimEventKind::kWaypointReached) {
-        if (int loc = f.proxy.on_waypoint_reached(static_cast<int>(e.value)); loc >= 0) {
+        if (int loc = f.proxy.on_waypoint_reached(e.as<sim::WaypointReached>().index); loc >= 0) {
           visited.push_back(loc);
         }
       }
     }
   }
   ASSERT_EQ(visited, std::vector<int>{0});
-  f.proxy.stop(f.sim, Order{OrderKind::kStopped, 0, 8, "clv", "stopped"});
+  f.proxy.stop(f.sim, Order{OrderKind::kStopped, kMainRun, 8, "clv", "stopped"});
   run_for(f.sim, 5.0);
   EXPECT_EQ(f.sim.controller(0).mode(), sim::ControlMode::kIdle);
   EXPECT_TRUE(f.proxy.last_path_end().has_value());
 
   // Go somewhere else (an assembly point off the path), then get the same path again.
-  f.proxy.go_to(f.sim, Order{OrderKind::kGoto, 1, 9, "assemble", "go"}, Vec2(60.0, 40.0));
+  f.proxy.go_to(f.sim, Order{OrderKind::kGoto, RunIndex{1}, 9, "assemble", "go"}, Vec2(60.0, 40.0));
   std::optional<ArrivalReply> reply;
   f.follow(120.0, reply);
   ASSERT_TRUE(reply.has_value());
-  EXPECT_EQ(reply->run, 1);
+  EXPECT_EQ(reply->run, RunIndex{1});
   EXPECT_EQ(reply->cause, 9u);
 
   reply.reset();
@@ -88,16 +88,16 @@ TEST(BoatProxy, StoppedPathResumesAtTheFirstUnreachedWaypoint) {
 
   // Given once more, the finished path answers at once and the boat stays put.
   const auto done =
-      f.proxy.execute_path(f.sim, Order{OrderKind::kPath, 0, 11, "clv", "execute"}, path);
+      f.proxy.execute_path(f.sim, Order{OrderKind::kPath, kMainRun, 11, "clv", "execute"}, path);
   ASSERT_TRUE(done.has_value());
   EXPECT_EQ(done->cause, 11u);
 }
 
 TEST(BoatProxy, ResumeWithoutAPathAnswersAtOnce) {
   ProxyFixture f;
-  const auto r = f.proxy.resume(f.sim, Order{OrderKind::kPath, 2, 3, "traverse", "go"});
+  const auto r = f.proxy.resume(f.sim, Order{OrderKind::kPath, RunIndex{2}, 3, "traverse", "go"});
   ASSERT_TRUE(r.has_value());
-  EXPECT_EQ(r->run, 2);
+  EXPECT_EQ(r->run, RunIndex{2});
   EXPECT_EQ(f.sim.controller(0).mode(), sim::ControlMode::kIdle);
 }
 

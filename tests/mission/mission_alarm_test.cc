@@ -39,7 +39,7 @@ TEST(MissionAlarm, BoatsAssembleWaitResumeAndVisitEveryLocationOnce) {
     if (t > alarm.start_s + 1.0 && t < alarm.end_s) {
       for (int b = 0; b < boats; ++b) {
         const auto i = static_cast<std::size_t>(b);
-        safe[i] = mission.proxy(b).last_path_end().value();
+        safe[i] = mission.proxy(BoatIndex{b}).last_path_end().value();
         const double d = (sim.kinematics(b).position_m.head<2>() - safe[i]).norm();
         closest[i] = std::min(closest[i], d);
       }
@@ -49,7 +49,7 @@ TEST(MissionAlarm, BoatsAssembleWaitResumeAndVisitEveryLocationOnce) {
         const Vec2 p = sim.kinematics(b).position_m.head<2>();
         at_all_clear.push_back((p - safe[static_cast<std::size_t>(b)]).norm());
         modes.push_back(sim.controller(b).mode());
-        visits_at_all_clear.push_back(static_cast<int>(mission.visits_by_boat()[b].size()));
+        visits_at_all_clear.push_back(static_cast<int>(mission.boat(BoatIndex{b}).visits.size()));
       }
     }
   }
@@ -57,9 +57,8 @@ TEST(MissionAlarm, BoatsAssembleWaitResumeAndVisitEveryLocationOnce) {
   ASSERT_EQ(at_all_clear.size(), static_cast<std::size_t>(boats));
 
   // The operator triggered the interrupt when the alarm began and ended it when it was over.
-  EXPECT_NEAR(rec.first_time("operator_action", "trigger_interrupt:manned_boat"), alarm.start_s,
-              0.06);
-  EXPECT_NEAR(rec.first_time("operator_action", "end_interrupt:manned_boat"), alarm.end_s, 0.06);
+  EXPECT_NEAR(rec.first_action("trigger_interrupt:manned_boat"), alarm.start_s, 0.06);
+  EXPECT_NEAR(rec.first_action("end_interrupt:manned_boat"), alarm.end_s, 0.06);
 
   // Each boat was sent to its own safe point around the assembly point, reached it (within the
   // arrival radius) and was still holding station near it when the all-clear came: within the
@@ -89,7 +88,7 @@ TEST(MissionAlarm, BoatsAssembleWaitResumeAndVisitEveryLocationOnce) {
   for (int b = 0; b < boats; ++b) {
     EXPECT_EQ(visited[static_cast<std::size_t>(b)], allocated[static_cast<std::size_t>(b)])
         << sim.boat_name(b);
-    resumed += static_cast<int>(mission.visits_by_boat()[b].size()) -
+    resumed += static_cast<int>(mission.boat(BoatIndex{b}).visits.size()) -
                visits_at_all_clear[static_cast<std::size_t>(b)];
   }
   EXPECT_GT(resumed, 0) << "the alarm should interrupt the survey, not come after it";

@@ -69,12 +69,12 @@ TEST(MissionDanger, OneBoatAtATimeMovesInsideAndThePlanWaitsForAll) {
   EXPECT_EQ(watch.entered.size(), 3u) << "all three boats should cross the reed bed";
   EXPECT_LE(watch.max_moving, 1) << watch.max_moving << " boats moving inside at " << watch.at_s
                                  << " s";
-  EXPECT_GE(rec.first_time("incident_begin", "dangerous_area"), 0.0);
-  EXPECT_GE(rec.first_time("operator_action", "trigger_interrupt:dangerous_area"), 0.0);
+  EXPECT_GE(rec.first_incident(sim::IncidentKind::kDangerousArea), 0.0);
+  EXPECT_GE(rec.first_action("trigger_interrupt:dangerous_area"), 0.0);
 
   // The plan ends after the last visit, with every boat's token in the end place.
   double last_visit = 0.0;
-  for (const auto& r : rec.of_kind("location_visited")) last_visit = std::max(last_visit, r.time_s);
+  for (const auto& r : rec.of<sim::LocationVisited>()) last_visit = std::max(last_visit, r.time_s);
   EXPECT_GE(mission.stats().completion_time_s, last_visit);
   const spn::Runtime& rt = mission.main_runtime();
   int in_end = 0;

@@ -16,10 +16,11 @@ using testing::MissionRecorder;
 
 int received(const MissionRecorder& rec, const std::string& cls, const std::string& boat) {
   int n = 0;
-  for (const auto& r : rec.of_kind("spn")) {
-    if (r.detail.find("\"kind\":\"received\"") == std::string::npos) continue;
-    if (r.detail.find("\"class\":\"" + cls + "\"") == std::string::npos) continue;
-    if (r.detail.find("\"" + boat + "\"") != std::string::npos) ++n;
+  for (const auto& r : rec.of<sim::SpnRuntimeRecord>()) {
+    const std::string& j = r.record.json;
+    if (j.find("\"kind\":\"received\"") == std::string::npos) continue;
+    if (j.find("\"class\":\"" + cls + "\"") == std::string::npos) continue;
+    if (j.find("\"" + boat + "\"") != std::string::npos) ++n;
   }
   return n;
 }

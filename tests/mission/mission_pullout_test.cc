@@ -29,27 +29,28 @@ TEST(MissionPullout, OnlyTheLowBoatLeavesAndTheOthersKeepVisiting) {
   ASSERT_TRUE(mission.plan_completed()) << "ended at " << sim.time_s() << " s";
 
   // The interrupt: triggered for bravo alone; its end is the recharged battery.
-  const auto triggers = rec.of_kind("operator_action");
   double t_trigger = -1.0;
-  for (const auto& r : triggers) {
-    if (r.detail == "trigger_interrupt:recharge") {
-      EXPECT_EQ(r.boat, "bravo");
+  for (const auto& r : rec.of<sim::OperatorAction>()) {
+    if (sim::action_text(r.record) == "trigger_interrupt:recharge") {
+      EXPECT_EQ(r.record.boat, "bravo");
       if (t_trigger < 0.0) t_trigger = r.time_s;
     }
   }
   ASSERT_GT(t_trigger, 0.0) << "bravo's battery never reached its critical level";
   double t_recharged = -1.0;
-  for (const auto& r : rec.of_kind("incident_end")) {
-    if (r.detail == "battery_pullout" && t_recharged < 0.0) t_recharged = r.time_s;
+  for (const auto& r : rec.of<sim::IncidentEnd>()) {
+    if (r.record.incident == sim::IncidentKind::kBatteryPullout && t_recharged < 0.0) {
+      t_recharged = r.time_s;
+    }
   }
   ASSERT_GT(t_recharged, t_trigger);
   EXPECT_LT(closest_to_dock, 4.0) << "bravo should reach the dock";
 
   // During the interrupt only the others visit locations; bravo visits some after it.
   int others_during = 0, low_during = 0, low_after = 0;
-  for (const auto& r : rec.of_kind("location_visited")) {
+  for (const auto& r : rec.of<sim::LocationVisited>()) {
     const bool during = r.time_s > t_trigger && r.time_s < t_recharged;
-    if (r.boat == "bravo") {
+    if (r.record.boat == "bravo") {
       low_during += during ? 1 : 0;
       low_after += r.time_s >= t_recharged ? 1 : 0;
     } else {
@@ -64,9 +65,9 @@ TEST(MissionPullout, OnlyTheLowBoatLeavesAndTheOthersKeepVisiting) {
   for (const BoatMissionStats& b : stats.boats) {
     EXPECT_EQ(b.recharges, b.name == "bravo" ? 1 : 0) << b.name;
   }
-  for (const auto& r : rec.of_kind("boat_state")) {
-    if (r.detail == "recharging") {
-      EXPECT_EQ(r.boat, "bravo");
+  for (const auto& r : rec.of<sim::BoatStateChanged>()) {
+    if (r.record.state == sim::BoatMissionState::kRecharging) {
+      EXPECT_EQ(r.record.boat, "bravo");
     }
   }
   // Nothing lost, nothing reassigned.

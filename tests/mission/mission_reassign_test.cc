@@ -36,15 +36,18 @@ Outcome run_reassign(const std::string& file) {
     const std::size_t seen = rec.records.size();
     run.step();
     for (std::size_t k = seen; k < rec.records.size(); ++k) {
-      const sim::TraceMissionEvent& r = rec.records[k];
-      if (r.kind == "incident_begin" && r.detail == "battery_pullout" && t_trigger < 0.0) {
+      const sim::MissionRecord& r = rec.records[k];
+      const auto* begin = r.get_if<sim::IncidentBegin>();
+      if (begin && begin->incident == sim::IncidentKind::kBatteryPullout && t_trigger < 0.0) {
         t_trigger = r.time_s;
       }
-      if (r.kind == "incident_end" && r.detail == "battery_pullout" && t_back < 0.0) {
+      const auto* end = r.get_if<sim::IncidentEnd>();
+      if (end && end->incident == sim::IncidentKind::kBatteryPullout && t_back < 0.0) {
         t_back = r.time_s;
       }
-      if (r.kind != "spn" || t_trigger < 0.0 || t_back >= 0.0 || out.away_allocated >= 0) continue;
-      const auto j = nlohmann::json::parse(r.detail);
+      const auto* spn = r.get_if<sim::SpnRuntimeRecord>();
+      if (!spn || t_trigger < 0.0 || t_back >= 0.0 || out.away_allocated >= 0) continue;
+      const auto j = nlohmann::json::parse(spn->json);
       if (j.value("kind", "") != "received" || j.value("class", "") != "AllocationResponse") {
         continue;
       }
@@ -58,8 +61,8 @@ Outcome run_reassign(const std::string& file) {
   }
   out.stats = mission.stats();
   out.visit_counts = mission.visit_counts();
-  for (const auto& r : rec.of_kind("location_visited")) {
-    if (r.boat == "bravo" && t_back > 0.0 && r.time_s > t_back) ++out.low_after_return;
+  for (const auto& r : rec.of<sim::LocationVisited>()) {
+    if (r.record.boat == "bravo" && t_back > 0.0 && r.time_s > t_back) ++out.low_after_return;
   }
   return out;
 }

@@ -20,24 +20,38 @@ inline std::string data_path(const std::string& name) {
 class MissionRecorder : public sim::StepObserver {
  public:
   void on_step(const sim::Simulation& sim, const std::vector<sim::SimEvent>& /*events*/) override {
-    const auto& m = sim.last_mission_events();
+    const auto& m = sim.last_mission_records();
     records.insert(records.end(), m.begin(), m.end());
   }
-  std::vector<sim::TraceMissionEvent> of_kind(const std::string& kind) const {
-    std::vector<sim::TraceMissionEvent> out;
+  template <class T>
+  struct Timed {
+    double time_s;
+    T record;
+  };
+  // The records with a payload of type T, in order.
+  template <class T>
+  std::vector<Timed<T>> of() const {
+    std::vector<Timed<T>> out;
     for (const auto& r : records) {
-      if (r.kind == kind) out.push_back(r);
+      if (const T* p = r.get_if<T>()) out.push_back({r.time_s, *p});
     }
     return out;
   }
-  // Time of the first record of `kind` (and detail, if given); -1 when none.
-  double first_time(const std::string& kind, const std::string& detail = "") const {
-    for (const auto& r : records) {
-      if (r.kind == kind && (detail.empty() || r.detail == detail)) return r.time_s;
+  // Time of the first operator action with this text ("trigger_interrupt:recharge"); -1 when none.
+  double first_action(const std::string& text) const {
+    for (const auto& a : of<sim::OperatorAction>()) {
+      if (sim::action_text(a.record) == text) return a.time_s;
     }
     return -1.0;
   }
-  std::vector<sim::TraceMissionEvent> records;
+  // Time of the first incident_begin of `kind`; -1 when none.
+  double first_incident(sim::IncidentKind kind) const {
+    for (const auto& i : of<sim::IncidentBegin>()) {
+      if (i.record.incident == kind) return i.time_s;
+    }
+    return -1.0;
+  }
+  std::vector<sim::MissionRecord> records;
 };
 
 // The locations (indices into the mission's list) the allocation service gave each boat, read
@@ -47,9 +61,9 @@ inline std::vector<std::set<int>> assignment_by_boat(const MissionRun& run, int 
   const spn::Value& v = rt.variable(run.main_mission(), "assignment");
   std::vector<std::set<int>> out(static_cast<std::size_t>(boats));
   for (const auto& [proxy, points] : v.as_proxy_paths()) {
-    const int boat = run.boat_of(0, proxy);
+    const BoatIndex boat = run.boat_of(kMainRun, proxy).value();
     for (const spn::Point& p : points) {
-      out[static_cast<std::size_t>(boat)].insert(run.locations().find(Vec2(p.x, p.y)));
+      out[boat.slot()].insert(run.locations().find(Vec2(p.x, p.y)));
     }
   }
   return out;
@@ -58,7 +72,10 @@ inline std::vector<std::set<int>> assignment_by_boat(const MissionRun& run, int 
 // The locations each boat visited, as sets (by boat index).
 inline std::vector<std::set<int>> visited_by_boat(const MissionRun& run) {
   std::vector<std::set<int>> out;
-  for (const auto& v : run.visits_by_boat()) out.emplace_back(v.begin(), v.end());
+  for (int b = 0; b < run.boat_count(); ++b) {
+    const std::vector<int>& v = run.boat(BoatIndex{b}).visits;
+    out.emplace_back(v.begin(), v.end());
+  }
   return out;
 }
 

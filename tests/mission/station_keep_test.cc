@@ -65,11 +65,12 @@ TEST(StationKeep, BoatsHoldTheirPointsAndMoveWithTheStation) {
   // here; the default hull's turn is about 6 m across, hence the 8 m radius; docs/physics.md).
   EXPECT_LE(before.worst_m, station.radius_m + 1.0) << "worst before the move";
   EXPECT_LE(after.worst_m, station.radius_m + 1.0) << "worst after the move";
-  EXPECT_NEAR(rec.first_time("operator_action", "trigger_interrupt:move_station"),
-              station.move_at_s, 0.06);
+  EXPECT_NEAR(rec.first_action("trigger_interrupt:move_station"), station.move_at_s, 0.06);
   // They really hold station: motors engage against the current and release again.
   int holding = 0;
-  for (const auto& r : rec.of_kind("boat_state")) holding += r.detail == "holding" ? 1 : 0;
+  for (const auto& r : rec.of<sim::BoatStateChanged>()) {
+    holding += r.record.state == sim::BoatMissionState::kHolding ? 1 : 0;
+  }
   EXPECT_GE(holding, 2 * boats);
 }
 

@@ -35,13 +35,13 @@ class MissionHook : public sim::ControlHook {
     const double t = sim.time_s();
     if (!began_ && t >= 2.0) {
       began_ = true;
-      sim.record_mission_event({0, 0, "incident_begin", "alpha", "general_alarm", 1, {}});
-      sim.record_mission_event({0, 0, "operator_action", "", "abort_plan", 2, {}});
-      sim.record_mission_event({0, 0, "location_visited", "bravo", "L2", 1, {}});
+      sim.record_mission(sim::IncidentBegin{{sim::IncidentKind::kGeneralAlarm, "alpha", 1}});
+      sim.record_mission(sim::OperatorAction{sim::OperatorActionKind::kAbortPlan, "", "", 2});
+      sim.record_mission(sim::LocationVisited{"bravo", "L2", 1});
     }
     if (!marked_ && t >= 3.3) {
       marked_ = true;
-      sim.record_mission_event({0, 0, "plan_marking", "", "", 0, {{"p/a", 2}, {"p/b", 1}}});
+      sim.record_mission(sim::PlanMarking{{{"p/a", 2}, {"p/b", 1}}});
     }
   }
 

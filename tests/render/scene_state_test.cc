@@ -52,6 +52,66 @@ TEST(SceneState, BoatsAreInterpolatedAndTrailsReachBack) {
   EXPECT_EQ(s.boats[0].trail_end, 11u);   // samples up to 10 s
 }
 
+// Everything a frame shows of the mission records, as text (to compare two states).
+std::string describe(const SceneState& s) {
+  std::string out = "mission=" + std::to_string(s.mission) +
+                    " clicks=" + std::to_string(s.operator_clicks) +
+                    " last=" + s.last_operator_action;
+  for (int v : s.location_visitor) out += " v" + std::to_string(v);
+  for (const auto& i : s.incidents) out += " [" + i + "]";
+  for (const auto& [plan, status] : s.plans) out += " " + plan + ":" + status;
+  for (const auto& [place, n] : s.plan_places) out += " " + place + "=" + std::to_string(n);
+  for (const BoatView& b : s.boats) out += " " + b.name + ":" + b.state_text;
+  return out;
+}
+
+std::size_t records_up_to(const sim::Trace& t, double time_s) {
+  std::size_t n = 0;
+  for (const auto& m : t.mission) n += m.time_s <= time_s ? 1 : 0;
+  return n;
+}
+
+TEST(SceneStateCursor, EveryFrameEqualsAScanFromTheStart) {
+  const sim::Trace t = testing::small_trace();
+  SceneStateCursor cursor;
+  for (double time = 0.0; time <= 20.0; time += 0.25) {
+    EXPECT_EQ(describe(cursor.at(t, time, 10)), describe(make_scene_state(t, time, 10))) << time;
+  }
+  // A seek back starts again.
+  EXPECT_EQ(describe(cursor.at(t, 5.0, 10)), describe(make_scene_state(t, 5.0, 10)));
+  EXPECT_EQ(cursor.records_applied(), records_up_to(t, 5.0));
+}
+
+TEST(SceneStateCursor, AppliesEachRecordOnce) {
+  const sim::Trace t = testing::small_trace();
+  SceneStateCursor cursor;
+  cursor.at(t, 6.0, 10);
+  EXPECT_EQ(cursor.records_applied(), records_up_to(t, 6.0));
+  EXPECT_LT(cursor.records_applied(), t.mission.size());
+  cursor.at(t, 6.0, 10);  // the same frame again: nothing new
+  EXPECT_EQ(cursor.records_applied(), records_up_to(t, 6.0));
+  cursor.at(t, 12.0, 10);
+  EXPECT_EQ(cursor.records_applied(), records_up_to(t, 12.0));
+}
+
+TEST(SceneStateCursor, FollowsAGrowingTraceAndNoticesAnotherOne) {
+  const sim::Trace full = testing::small_trace();
+  sim::Trace live = full;
+  live.mission.resize(records_up_to(full, 8.0));  // a live run at 8 s
+  SceneStateCursor cursor;
+  cursor.at(live, 8.0, 10);
+  for (std::size_t k = live.mission.size(); k < full.mission.size(); ++k) {
+    live.mission.push_back(full.mission[k]);  // the run goes on
+  }
+  EXPECT_EQ(describe(cursor.at(live, 14.0, 10)), describe(make_scene_state(full, 14.0, 10)));
+  // The records it has applied changed under it (another trace in the same object): it starts
+  // again instead of mixing the two.
+  live.mission.front().payload = sim::LocationsAnnounced{9};
+  live.mission[records_up_to(full, 14.0) - 1].payload =
+      sim::OperatorAction{sim::OperatorActionKind::kAbortPlan, "", "", 100};
+  EXPECT_EQ(describe(cursor.at(live, 14.0, 10)), describe(make_scene_state(live, 14.0, 10)));
+}
+
 TEST(SceneState, BoatColoursAreDistinct) {
   for (int i = 0; i < 40; ++i) {
     for (int j = 0; j < i; ++j) {

@@ -1,4 +1,4 @@
 flotilla_test(sim_tests
   SOURCES battery_test.cc controller_loop_test.cc battery_loop_test.cc determinism_test.cc
-          trace_test.cc
+          trace_test.cc trace_records_test.cc
   DEPS flotilla::sim nlohmann_json::nlohmann_json)

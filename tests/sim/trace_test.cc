@@ -59,8 +59,8 @@ TEST(Trace, RoundTripsHeaderSamplesEventsAndEnd) {
   ASSERT_TRUE(t.end.has_value());
   EXPECT_EQ(t.end->reason, "duration");
   ASSERT_FALSE(t.events.empty());
-  EXPECT_EQ(t.events.front().kind, "Command");
-  EXPECT_EQ(t.events.front().boat, "boat0");
+  EXPECT_EQ(t.events.front().kind, SimEventKind::kCommand);
+  EXPECT_EQ(t.events.front().boat, 0);
   std::filesystem::remove_all(dir);
 }
 

@@ -1,0 +1,58 @@
+// A mission run's trace read back through the typed records: every event and mission line of the
+// file is the encoding of what the reader made of it (nothing lost, nothing reinterpreted), and
+// the run writes every mission record kind of the schema.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <memory>
+#include <set>
+#include <sstream>
+
+#include "engine/core/file_io.h"
+#include "engine/sim/trace_json.h"
+#include "engine/sim/trace_reader.h"
+#include "engine/sim/trace_writer.h"
+#include "tests/mission/mission_test_util.h"
+
+namespace flotilla::mission {
+namespace {
+
+TEST(MissionTrace, EveryRecordReadsBackToItsOwnLine) {
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("flotilla-mission-trace-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / "run.trace").string();
+  {
+    ScenarioRun run(testing::data_path("lake_incidents.yaml"));
+    auto writer = std::make_unique<sim::TraceWriter>(path, run.simulation());
+    run.add_observer(writer.get());
+    writer->finish(run.simulation(), run.run_to_end());
+  }
+  const std::string text = read_file(path).value();
+  const sim::Trace trace = sim::parse_trace(text, path);
+  std::vector<std::string> events, mission;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) {
+    if (line.find(R"("type":"event")") != std::string::npos) events.push_back(line);
+    if (line.find(R"("type":"mission")") != std::string::npos) mission.push_back(line);
+  }
+  ASSERT_EQ(trace.events.size(), events.size());
+  for (std::size_t i = 0; i < events.size(); ++i) {
+    const sim::SimEvent& e = trace.events[i];
+    const std::string boat =
+        e.boat >= 0 ? trace.header.boats[static_cast<std::size_t>(e.boat)].name : "";
+    EXPECT_EQ(sim::sim_event_to_json(e, boat).dump(), events[i]);
+  }
+  ASSERT_EQ(trace.mission.size(), mission.size());
+  std::set<sim::MissionRecordKind> kinds;
+  for (std::size_t i = 0; i < mission.size(); ++i) {
+    EXPECT_EQ(sim::mission_record_to_json(trace.mission[i]).dump(), mission[i]);
+    kinds.insert(trace.mission[i].kind());
+  }
+  EXPECT_EQ(kinds.size(), sim::kMissionRecordKinds) << "lake_incidents writes every kind";
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace flotilla::mission
