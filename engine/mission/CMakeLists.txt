@@ -2,7 +2,7 @@
 # operator, incidents) and the scenario runner the CLI, tests and benchmarks share.
 flotilla_library(mission
   SOURCES mission_loader.cc boat_proxy.cc agent_services.cc simulated_operator.cc plan_runs.cc
-          mission_run.cc mission_observations.cc mission_handlers.cc mission_records.cc
-          mission_summary.cc scenario_run.cc
+          mission_run.cc mission_control_impl.cc mission_observations.cc mission_handlers.cc
+          mission_records.cc mission_summary.cc scenario_run.cc
   PUBLIC_DEPS flotilla::core flotilla::world flotilla::sim flotilla::spn flotilla::planning
   PRIVATE_DEPS nlohmann_json::nlohmann_json)

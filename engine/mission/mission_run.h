@@ -5,9 +5,10 @@
 // Everything it does is recorded into the simulation's mission records (the trace).
 //
 // Its parts: plan_runs.h (the runtimes and their proxies), boat_mission.h (per-boat state),
-// mission_run.cc (set-up, the control tick, the MissionControl the operator uses),
-// mission_observations.cc (the boats' events and positions as the plans' input events),
-// mission_handlers.cc (the plans' output events), mission_records.cc (trace records and stats).
+// mission_run.cc (set-up, the control tick), mission_control_impl.cc (the MissionControl the
+// operator uses), mission_observations.cc (the boats' events and positions as the plans' input
+// events), mission_handlers.cc (the plans' output events), mission_records.cc (trace records and
+// the stats).
 #pragma once
 
 #include <map>
@@ -84,7 +85,7 @@ class MissionRun : public sim::ControlHook, public sim::StepObserver, public Mis
 
   BoatMission& mission_of(BoatIndex b) { return boats_.at(b.slot()); }
 
-  // mission_run.cc: set-up and the control tick.
+  // mission_run.cc: set-up and the control tick (MissionControl: mission_control_impl.cc).
   RunIndex make_run(const std::string& label, std::shared_ptr<const spn::PlanLibrary> library,
                     const std::vector<BoatIndex>& boats);
   void set_globals(PlanRun& run);
