@@ -7,11 +7,25 @@
 
 #include <map>
 #include <set>
+#include <type_traits>
 
 namespace flotilla::mission {
 namespace {
 
 const BoatIndex kA{0}, kB{1};
+
+// A boat, a plan run and a proxy are three types: none converts into another (or from an int).
+static_assert(!std::is_convertible_v<int, BoatIndex> && !std::is_convertible_v<int, RunIndex>);
+static_assert(!std::is_convertible_v<BoatIndex, RunIndex> &&
+              !std::is_convertible_v<RunIndex, BoatIndex>);
+static_assert(!std::is_convertible_v<BoatIndex, spn::ProxyId> &&
+              !std::is_convertible_v<RunIndex, spn::ProxyId>);
+static_assert(
+    std::is_invocable_v<decltype(&MissionControl::proxy_of), MissionControl&, RunIndex, BoatIndex>);
+static_assert(!std::is_invocable_v<decltype(&MissionControl::proxy_of), MissionControl&, BoatIndex,
+                                   RunIndex>);
+static_assert(
+    !std::is_invocable_v<decltype(&MissionControl::boat_of), MissionControl&, RunIndex, BoatIndex>);
 
 // A mission as the operator sees it, set by each test; logs what the operator does to it.
 class FakeControl : public MissionControl {
