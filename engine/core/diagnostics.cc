@@ -2,6 +2,7 @@
 #include "engine/core/diagnostics.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <sstream>
 
 namespace flotilla {
@@ -89,6 +90,28 @@ std::string closest_match(const std::string& word, const std::vector<std::string
     }
   }
   return best;
+}
+
+std::string did_you_mean(const std::string& word, const std::vector<std::string>& candidates,
+                         const std::string& label) {
+  if (candidates.empty()) return "there are none";
+  const std::string close = closest_match(word, candidates);
+  if (!close.empty()) return "did you mean '" + close + "'?";
+  constexpr std::size_t kListed = 20;
+  std::string list;
+  for (std::size_t i = 0; i < candidates.size() && i < kListed; ++i) {
+    list += (i ? ", " : "") + candidates[i];
+  }
+  if (candidates.size() > kListed) {
+    list += ", ... (" + std::to_string(candidates.size()) + " in all)";
+  }
+  return label + ": " + list;
+}
+
+std::string format_number(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
 }
 
 }  // namespace flotilla

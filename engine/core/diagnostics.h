@@ -59,4 +59,13 @@ class DiagnosticSink {
 // The closest candidate to `word` by edit distance, or "" when none is close ("did you mean" hints).
 std::string closest_match(const std::string& word, const std::vector<std::string>& candidates);
 
+// The one hint for an unknown name or choice: "did you mean 'x'?" when a candidate is close, else
+// "<label>: a, b, c" (the first 20, then ", ... (N in all)"), or "there are none" without
+// candidates. Every loader's "unknown ..." error uses it.
+std::string did_you_mean(const std::string& word, const std::vector<std::string>& candidates,
+                         const std::string& label = "one of");
+
+// A number for messages: the shortest of up to 6 significant digits ("12.5", "0.004", "1e+300").
+std::string format_number(double v);
+
 }  // namespace flotilla

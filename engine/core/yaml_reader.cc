@@ -2,6 +2,7 @@
 #include "engine/core/yaml_reader.h"
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <cstdlib>
 
@@ -30,6 +31,39 @@ std::string describe(const YAML::Node& n) {
 bool is_quoted(const YAML::Node& n) { return n.Tag() == "!"; }
 
 }  // namespace
+
+bool Bounds::contains(double x) const {
+  const bool above_min = min_open ? x > min : x >= min;
+  const bool below_max = max_open ? x < max : x <= max;
+  return above_min && below_max;
+}
+
+std::string Bounds::violation(const std::string& what, double x, bool integer) const {
+  if (contains(x)) return "";
+  auto num = [integer](double v) {
+    return integer ? std::to_string(static_cast<long long>(v)) : format_number(v);
+  };
+  std::string rule;
+  if (interval && integer) {
+    rule = "between " + num(min) + " and " + num(max);
+  } else if (interval) {
+    rule = std::string("in ") + (min_open ? "(" : "[") + num(min) + ", " + num(max) +
+           (max_open ? ")" : "]");
+  } else if (!integer && min > 0.0 && x <= 0.0) {
+    rule = "> 0";  // a positive minimum: say first that the value must be positive
+  } else if (!(min_open ? x > min : x >= min)) {
+    rule = (min_open ? "> " : ">= ") + num(min);
+  } else {
+    rule = (max_open ? "< " : "<= ") + num(max);
+  }
+  return what + " must be " + rule + ", got " + num(x);
+}
+
+const std::string& Bounds::hint(double x, bool integer) const {
+  static const std::string kNone;
+  if (!integer && !interval && min > 0.0 && x <= 0.0) return kNone;  // "must be > 0" needs no hint
+  return (min_open ? x > min : x >= min) ? max_hint : min_hint;
+}
 
 const std::string& YamlValue::path() const { return path_ ? *path_ : empty_path(); }
 
@@ -69,6 +103,42 @@ std::optional<long long> YamlValue::as_int(DiagnosticSink& sink, const std::stri
     if (!s.empty() && end == s.c_str() + s.size() && errno == 0) return v;
   }
   sink.error(where(), what + " must be an integer, got " + describe(node_));
+  return std::nullopt;
+}
+
+std::optional<double> YamlValue::as_double(DiagnosticSink& sink, const std::string& what,
+                                           const Bounds& bounds) const {
+  const auto v = as_double(sink, what);
+  if (!v) return std::nullopt;
+  if (!bounds.contains(*v)) {
+    sink.error(where(), bounds.violation(what, *v), bounds.hint(*v));
+    return std::nullopt;
+  }
+  return v;
+}
+
+std::optional<long long> YamlValue::as_int(DiagnosticSink& sink, const std::string& what,
+                                           const Bounds& bounds) const {
+  const auto v = as_int(sink, what);
+  if (!v) return std::nullopt;
+  const auto x = static_cast<double>(*v);
+  if (!bounds.contains(x)) {
+    sink.error(where(), bounds.violation(what, x, true), bounds.hint(x, true));
+    return std::nullopt;
+  }
+  return v;
+}
+
+std::optional<std::size_t> choice_index(const YamlValue& v, DiagnosticSink& sink,
+                                        const std::string& what, const std::string& noun,
+                                        const std::vector<std::string>& names) {
+  const auto word = v.as_string(sink, what);
+  if (!word) return std::nullopt;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (names[i] == *word) return i;
+  }
+  sink.error(v.where(), what + ": unknown " + noun + " '" + *word + "'",
+             did_you_mean(*word, names));
   return std::nullopt;
 }
 
@@ -210,6 +280,19 @@ std::string MapReader::optional_string(const std::string& key, const std::string
   return v.as_string(sink_, what_ + "." + key).value_or(fallback);
 }
 
+double MapReader::optional_double(const std::string& key, const Bounds& bounds, double fallback) {
+  YamlValue v = get(key);
+  if (!v.defined()) return fallback;
+  return v.as_double(sink_, what_ + "." + key, bounds).value_or(fallback);
+}
+
+long long MapReader::optional_int(const std::string& key, const Bounds& bounds,
+                                  long long fallback) {
+  YamlValue v = get(key);
+  if (!v.defined()) return fallback;
+  return v.as_int(sink_, what_ + "." + key, bounds).value_or(fallback);
+}
+
 void MapReader::allow(const std::vector<std::string>& keys) {
   known_.insert(known_.end(), keys.begin(), keys.end());
 }
@@ -224,16 +307,8 @@ void MapReader::finish() {
     std::vector<std::string> allowed = known_;
     std::sort(allowed.begin(), allowed.end());
     allowed.erase(std::unique(allowed.begin(), allowed.end()), allowed.end());
-    const std::string guess = closest_match(name, allowed);
-    std::string hint;
-    if (!guess.empty()) {
-      hint = "did you mean '" + guess + "'?";
-    } else {
-      std::string list;
-      for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-      hint = "allowed keys: " + list;
-    }
-    sink_.error(kv.where(), "unknown key '" + name + "' in " + what_, hint);
+    sink_.error(kv.where(), "unknown key '" + name + "' in " + what_,
+                did_you_mean(name, allowed, "allowed keys"));
   }
 }
 

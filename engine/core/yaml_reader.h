@@ -5,14 +5,57 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "engine/core/diagnostics.h"
 
 namespace flotilla {
+
+// The accepted values of a bounded read. A value outside is "<what> must be > 0, got -1" (naming
+// the end that was crossed; "> 0" for a number <= 0 when the minimum is positive), or "<what> must
+// be in [0, 1], got 2" ("between 1 and 64" for an integer) when `interval` is set.
+struct Bounds {
+  static constexpr double kInf = std::numeric_limits<double>::infinity();
+  double min = -kInf;
+  double max = kInf;
+  bool min_open = false;  // min itself is out of range
+  bool max_open = false;
+  bool interval = false;
+  std::string min_hint, max_hint;  // the hint printed when that end is crossed
+
+  static Bounds positive(double max = kInf) { return {0.0, max, true, false, false, {}, {}}; }
+  static Bounds non_negative(double max = kInf) { return {0.0, max, false, false, false, {}, {}}; }
+  static Bounds at_least(double min, double max = kInf) {
+    return {min, max, false, false, false, {}, {}};
+  }
+  static Bounds in(double min, double max) { return {min, max, false, false, true, {}, {}}; }
+  Bounds& with_hint(const std::string& h) {  // the same hint at both ends
+    min_hint = max_hint = h;
+    return *this;
+  }
+  Bounds& hint_below(std::string h) {
+    min_hint = std::move(h);
+    return *this;
+  }
+  Bounds& hint_above(std::string h) {
+    max_hint = std::move(h);
+    return *this;
+  }
+
+  bool contains(double x) const;
+  // "" when x is in range; else the message ("<what> must be <= 1e+07, got 1e+300") and the hint.
+  std::string violation(const std::string& what, double x, bool integer = false) const;
+  const std::string& hint(double x, bool integer = false) const;  // of the end x crossed
+};
+
+// A named choice of an enum setting ("full" -> Fidelity::kFull), in the order the hint lists them.
+template <typename T>
+using Choices = std::vector<std::pair<std::string, T>>;
 
 // A YAML node together with the path of the file it was read from.
 class YamlValue {
@@ -34,6 +77,11 @@ class YamlValue {
   // Typed scalar reads; on a wrong type an error naming `what` goes to the sink and nullopt returns.
   std::optional<double> as_double(DiagnosticSink& sink, const std::string& what) const;
   std::optional<long long> as_int(DiagnosticSink& sink, const std::string& what) const;
+  // As as_double / as_int, then checked against `bounds` (an error at the value when outside).
+  std::optional<double> as_double(DiagnosticSink& sink, const std::string& what,
+                                  const Bounds& bounds) const;
+  std::optional<long long> as_int(DiagnosticSink& sink, const std::string& what,
+                                  const Bounds& bounds) const;
   std::optional<bool> as_bool(DiagnosticSink& sink, const std::string& what) const;
   std::optional<std::string> as_string(DiagnosticSink& sink, const std::string& what) const;
   // [x, y] (or [x, y, z] with n = 3) as a list of doubles of exactly n entries.
@@ -47,6 +95,22 @@ class YamlValue {
   YAML::Node node_{YAML::NodeType::Undefined};
   std::shared_ptr<const std::string> path_;
 };
+
+// The index into `names` of the scalar `v`; otherwise "<what>: unknown <noun> '<word>'" with the
+// did_you_mean() hint goes to the sink and nullopt returns. read_choice() is the typed form.
+std::optional<std::size_t> choice_index(const YamlValue& v, DiagnosticSink& sink,
+                                        const std::string& what, const std::string& noun,
+                                        const std::vector<std::string>& names);
+
+template <typename T>
+std::optional<T> read_choice(const YamlValue& v, DiagnosticSink& sink, const std::string& what,
+                             const std::string& noun, const Choices<T>& choices) {
+  std::vector<std::string> names;
+  for (const auto& c : choices) names.push_back(c.first);
+  const auto i = choice_index(v, sink, what, noun, names);
+  if (!i) return std::nullopt;
+  return choices[*i].second;
+}
 
 // Parses a whole file (or text); a syntax error throws LoadError with the file's line and column.
 YamlValue load_yaml_file(const std::string& path);
@@ -72,6 +136,17 @@ class MapReader {
   bool optional_bool(const std::string& key, bool fallback);
   std::optional<std::string> required_string(const std::string& key);
   std::string optional_string(const std::string& key, const std::string& fallback);
+  // Bounded reads: the value when present and in range, else `fallback` (after an error).
+  double optional_double(const std::string& key, const Bounds& bounds, double fallback);
+  long long optional_int(const std::string& key, const Bounds& bounds, long long fallback);
+  // The choice named by `key` (nullopt when absent or unknown; see read_choice).
+  template <typename T>
+  std::optional<T> optional_choice(const std::string& key, const std::string& noun,
+                                   const Choices<T>& choices) {
+    const YamlValue v = get(key);
+    if (!v.defined()) return std::nullopt;
+    return read_choice(v, sink_, what_ + "." + key, noun, choices);
+  }
 
   // Marks keys as known without reading them (e.g. keys a later stage reads).
   void allow(const std::vector<std::string>& keys);

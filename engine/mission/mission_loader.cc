@@ -13,6 +13,7 @@
 #include "engine/world/include_loader.h"
 #include "engine/world/read_helpers.h"
 #include "engine/world/scenario_loader.h"
+#include "engine/world/sim_limits.h"
 
 namespace flotilla::mission {
 namespace {
@@ -25,17 +26,6 @@ std::vector<std::string> names_of(const std::vector<world::NamedPoint>& points) 
   std::vector<std::string> out;
   for (const auto& p : points) out.push_back(p.name);
   return out;
-}
-
-std::string hint_for(const std::string& word, const std::vector<std::string>& candidates) {
-  const std::string close = closest_match(word, candidates);
-  if (!close.empty()) return "did you mean '" + close + "'?";
-  if (candidates.empty()) return "there are none";
-  std::string list;
-  for (std::size_t i = 0; i < candidates.size() && i < 8; ++i) {
-    list += (i ? ", " : "") + candidates[i];
-  }
-  return "known: " + list + (candidates.size() > 8 ? ", ..." : "");
 }
 
 // A point written as [x, y] or as the name of a named point of the world (any kind).
@@ -51,29 +41,10 @@ std::optional<Vec2> read_point(const YamlValue& v, const world::WorldSpec& w, Di
         known.push_back(p.name);
       }
     }
-    sink.error(v.where(), what + ": unknown point '" + *name + "'", hint_for(*name, known));
+    sink.error(v.where(), what + ": unknown point '" + *name + "'", did_you_mean(*name, known));
     return std::nullopt;
   }
   return world::read_vec2(v, sink, what);
-}
-
-// `key` of `m` as one of the named `choices` (the first is the default); anything else is an
-// error "<what>: unknown <noun> '<word>'" with a hint, and leaves `out` unchanged.
-template <typename T>
-void read_choice(LayeredMap& m, DiagnosticSink& sink, const std::string& key,
-                 const std::string& what, const std::string& noun,
-                 const std::vector<std::pair<std::string, T>>& choices, T& out) {
-  const std::string word = m.optional_string(key, choices.front().first);
-  std::vector<std::string> names;
-  for (const auto& [name, value] : choices) {
-    if (name == word) {
-      out = value;
-      return;
-    }
-    names.push_back(name);
-  }
-  sink.error(m.get(key).where(), what + ": unknown " + noun + " '" + word + "'",
-             hint_for(word, names));
 }
 
 std::string plan_path(LayeredMap& m, const std::string& key, const std::string& fallback_rel,
@@ -111,13 +82,13 @@ void read_joins(const LayeredValue& v, const world::ScenarioSpec& s, DiagnosticS
     if (!jm.ok()) continue;
     JoinSpec j;
     auto name = jm.required_string("boat");
-    j.time_s = world::read_bounded(jm, "time_s", Bound::kNonNegative, 0.0);
+    j.time_s = jm.number("time_s", world::time_bounds(), 0.0);
     jm.finish();
     if (!name) continue;
     j.boat = *name;
     if (std::find(boats.begin(), boats.end(), j.boat) == boats.end()) {
       sink.error(jm.get("boat").where(), "mission.join: unknown boat '" + j.boat + "'",
-                 hint_for(j.boat, boats));
+                 did_you_mean(j.boat, boats));
       continue;
     }
     if (!seen.insert(j.boat).second) {
@@ -162,7 +133,7 @@ void read_locations(const LayeredValue& v, world::ScenarioSpec& s, DiagnosticSin
       auto it = std::find(known.begin(), known.end(), *name);
       if (it == known.end()) {
         sink.error(e.where(), "mission.locations: unknown location '" + *name + "'",
-                   hint_for(*name, known));
+                   did_you_mean(*name, known));
         continue;
       }
       const int index = static_cast<int>(it - known.begin());
@@ -176,15 +147,11 @@ void read_locations(const LayeredValue& v, world::ScenarioSpec& s, DiagnosticSin
   }
   LayeredMap rm(v, sink, "mission.locations");
   if (!rm.ok()) return;
-  auto count = rm.required_double("random");
+  auto count = rm.integer("random", world::count_bounds(1), true);
   const double spacing = world::read_bounded(rm, "min_spacing_m", Bound::kPositive, 10.0);
   const std::string region_name = rm.optional_string("area", "");
   rm.finish();
   if (!count) return;
-  if (*count < 1 || *count != static_cast<int>(*count)) {
-    sink.error(rm.get("random").where(), "mission.locations.random must be a whole number >= 1");
-    return;
-  }
   const Polygon* region = nullptr;
   if (!region_name.empty()) {
     std::vector<std::string> areas;
@@ -195,7 +162,7 @@ void read_locations(const LayeredValue& v, world::ScenarioSpec& s, DiagnosticSin
     if (!region) {
       sink.error(rm.get("area").where(),
                  "mission.locations.area: unknown area '" + region_name + "'",
-                 hint_for(region_name, areas));
+                 did_you_mean(region_name, areas));
       return;
     }
   }
@@ -229,14 +196,16 @@ void read_allocation(const LayeredValue& v, DiagnosticSink& sink, MissionSpec& m
   if (!v.defined()) return;
   LayeredMap m(v, sink, "mission.allocation");
   if (!m.ok()) return;
-  read_choice<planning::AuctionBid>(m, sink, "bid", "mission.allocation.bid", "bid",
-                                    {{"cost_increase", planning::AuctionBid::kCostIncrease},
-                                     {"total_cost", planning::AuctionBid::kTotalCost}},
-                                    ms.allocation_bid);
-  read_choice<planning::AuctionOrder>(m, sink, "order", "mission.allocation.order", "order",
-                                      {{"input", planning::AuctionOrder::kInputOrder},
-                                       {"cheapest_first", planning::AuctionOrder::kCheapestFirst}},
-                                      ms.allocation_order);
+  ms.allocation_bid = m.choice<planning::AuctionBid>(
+                           "bid", "bid",
+                           {{"cost_increase", planning::AuctionBid::kCostIncrease},
+                            {"total_cost", planning::AuctionBid::kTotalCost}})
+                          .value_or(ms.allocation_bid);
+  ms.allocation_order =
+      m.choice<planning::AuctionOrder>("order", "order",
+                                       {{"input", planning::AuctionOrder::kInputOrder},
+                                        {"cheapest_first", planning::AuctionOrder::kCheapestFirst}})
+          .value_or(ms.allocation_order);
   m.finish();
 }
 
@@ -244,15 +213,11 @@ void read_operator(const LayeredValue& v, DiagnosticSink& sink, OperatorSpec& op
   if (!v.defined()) return;
   LayeredMap m(v, sink, "mission.operator");
   if (!m.ok()) return;
-  op.reaction_delay_s = world::read_bounded(m, "reaction_delay_s", Bound::kNonNegative, 0.0);
-  auto clicks = [&](const char* key, int fallback) {
-    const double c =
-        world::read_bounded(m, key, Bound::kNonNegative, static_cast<double>(fallback));
-    return static_cast<int>(c);
-  };
-  op.clicks_per_point = clicks("clicks_per_point", 1);
-  op.clicks_per_boat = clicks("clicks_per_boat", 1);
-  op.clicks_per_button = clicks("clicks_per_button", 1);
+  op.reaction_delay_s = m.number("reaction_delay_s", world::time_bounds(), 0.0);
+  const Bounds clicks = world::count_bounds(0);
+  op.clicks_per_point = m.int_value("clicks_per_point", clicks, op.clicks_per_point);
+  op.clicks_per_boat = m.int_value("clicks_per_boat", clicks, op.clicks_per_boat);
+  op.clicks_per_button = m.int_value("clicks_per_button", clicks, op.clicks_per_button);
   m.finish();
 }
 
@@ -265,16 +230,15 @@ void read_incidents(const LayeredValue& v, const world::ScenarioSpec& s, Diagnos
     LayeredMap am(a, sink, "mission.incidents.general_alarm");
     if (am.ok()) {
       GeneralAlarmSpec& g = ms.alarms;
-      const double count = world::read_bounded(am, "count", Bound::kNonNegative, 1.0);
-      g.count = static_cast<int>(count);
-      g.duration_s = world::read_bounded(am, "duration_s", Bound::kPositive, g.duration_s);
-      g.gap_s = world::read_bounded(am, "gap_s", Bound::kNonNegative, g.gap_s);
+      g.count = am.int_value("count", world::count_bounds(0), 1);
+      g.duration_s = am.number("duration_s", world::period_bounds(), g.duration_s);
+      g.gap_s = am.number("gap_s", world::time_bounds(), g.gap_s);
       if (LayeredValue win = am.get("window_s"); win.defined()) {
         if (auto w = win.top().as_vector(sink, "mission.incidents.general_alarm.window_s", 2)) {
-          if (!((*w)[0] >= 0.0 && (*w)[1] > (*w)[0])) {
+          if (!((*w)[0] >= 0.0 && (*w)[1] > (*w)[0] && (*w)[1] <= world::kMaxDuration_s)) {
             sink.error(win.where(),
                        "mission.incidents.general_alarm.window_s must be [start, end] "
-                       "with 0 <= start < end");
+                       "with 0 <= start < end <= 1e+07");
           } else {
             g.window_start_s = (*w)[0];
             g.window_end_s = (*w)[1];
@@ -289,7 +253,7 @@ void read_incidents(const LayeredValue& v, const world::ScenarioSpec& s, Diagnos
     if (pm.ok()) {
       ms.pullout.enabled = true;
       ms.pullout.swap_time_s =
-          world::read_bounded(pm, "swap_time_s", Bound::kNonNegative, ms.pullout.swap_time_s);
+          pm.number("swap_time_s", world::time_bounds(), ms.pullout.swap_time_s);
       ms.pullout.station = pm.optional_string("station", "");
       if (!ms.pullout.station.empty()) {
         const auto known = names_of(s.world.recharge_stations);
@@ -297,7 +261,7 @@ void read_incidents(const LayeredValue& v, const world::ScenarioSpec& s, Diagnos
           sink.error(pm.get("station").where(),
                      "mission.incidents.battery_pullout: unknown recharge station '" +
                          ms.pullout.station + "'",
-                     hint_for(ms.pullout.station, known));
+                     did_you_mean(ms.pullout.station, known));
         }
       }
       if (s.world.recharge_stations.empty()) {
@@ -312,13 +276,11 @@ void read_incidents(const LayeredValue& v, const world::ScenarioSpec& s, Diagnos
     if (dm.ok()) {
       DangerousAreaSpec da;
       auto area = dm.required_string("area");
-      const double inside = world::read_bounded(dm, "boats_inside", Bound::kPositive, 2.0);
-      da.boats_inside = static_cast<int>(inside);
-      if (da.boats_inside < 2) {
-        sink.error(dm.get("boats_inside").where(),
-                   "mission.incidents.dangerous_area.boats_inside must be >= 2",
-                   "one boat alone inside needs no interrupt (thesis 5.4.2)");
-      }
+      da.boats_inside = dm.int_value(
+          "boats_inside",
+          Bounds::at_least(2, world::kMaxCount)
+              .hint_below("one boat alone inside needs no interrupt (thesis 5.4.2)"),
+          da.boats_inside);
       if (area) {
         da.area = *area;
         std::vector<std::string> known;
@@ -330,7 +292,7 @@ void read_incidents(const LayeredValue& v, const world::ScenarioSpec& s, Diagnos
         if (!found) {
           sink.error(dm.get("area").where(),
                      "mission.incidents.dangerous_area: unknown area '" + *area + "'",
-                     hint_for(*area, known));
+                     did_you_mean(*area, known));
         }
         ms.dangerous_area = da;
       }
@@ -352,7 +314,7 @@ void read_station(const LayeredValue& v, const world::WorldSpec& w, DiagnosticSi
   st.radius_m = world::read_bounded(m, "radius_m", Bound::kPositive, st.radius_m);
   if (LayeredValue to = m.get("move_to"); to.defined()) {
     st.move_to_m = read_point(to.top(), w, sink, "mission.station.move_to");
-    st.move_at_s = world::read_bounded(m, "move_at_s", Bound::kNonNegative, 0.0);
+    st.move_at_s = m.number("move_at_s", world::time_bounds(), 0.0);
   } else if (m.get("move_at_s").defined()) {
     sink.error(m.get("move_at_s").where(), "mission.station.move_at_s needs move_to");
   }
@@ -388,12 +350,12 @@ MissionSpec read_mission(const LayeredValue& v, world::ScenarioSpec& s, Diagnost
       }
     }
   }
-  read_choice<ExecutionModel>(m, sink, "execution", "mission.execution", "execution model",
-                              {{"interrupt", ExecutionModel::kInterrupt},
-                               {"standard", ExecutionModel::kStandard},
-                               {"interrupt_reassign", ExecutionModel::kInterruptReassign},
-                               {"standard_reassign", ExecutionModel::kStandardReassign}},
-                              ms.execution);
+  ms.execution = m.choice<ExecutionModel>("execution", "execution model",
+                                          {{"interrupt", ExecutionModel::kInterrupt},
+                                           {"standard", ExecutionModel::kStandard},
+                                           {"interrupt_reassign", ExecutionModel::kInterruptReassign},
+                                           {"standard_reassign", ExecutionModel::kStandardReassign}})
+                     .value_or(ms.execution);
   const std::string base = ms.plan_path.empty() ? s.source_path : ms.plan_path;
   if (is_standard(ms.execution) && !ms.plan_path.empty()) {
     ms.assemble_plan_path = plan_path(m, "assemble_plan", "assemble.yaml", base);
@@ -413,7 +375,7 @@ MissionSpec read_mission(const LayeredValue& v, world::ScenarioSpec& s, Diagnost
     if (std::find(known.begin(), known.end(), ms.assembly_point) == known.end()) {
       sink.error(m.get("assembly_point").where(),
                  "mission.assembly_point: unknown assembly point '" + ms.assembly_point + "'",
-                 hint_for(ms.assembly_point, known));
+                 did_you_mean(ms.assembly_point, known));
     }
   }
   read_allocation(m.get("allocation"), sink, ms);

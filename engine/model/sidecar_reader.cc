@@ -11,79 +11,36 @@ namespace {
 
 constexpr int kFormatVersion = 1;
 
-enum class Range { kAny, kPositive, kNonNegative, kFraction, kPositiveFraction };
+// The accepted ranges of the sidecar's numbers (messages: "must be > 0", "must be in [0, 1]").
+const Bounds kAny{};
+const Bounds kPositive = Bounds::positive();
+const Bounds kNonNegative = Bounds::non_negative();
+const Bounds kFraction = Bounds::in(0.0, 1.0);
+const Bounds kPositiveFraction{0.0, 1.0, true, false, true, {}, {}};
+// Times (motor lag, battery update interval): > 0 and at most 10^7 s, the longest run.
+const Bounds kTime = Bounds::positive(1e7).hint_above("runs are at most 1e+07 s long");
 
 // Capacity of the energy model when capacity_wh is left out: a 4S 16 Ah pack.
 constexpr double kDefaultEnergyCapacityWh = 237.0;
 
-std::string format_number(double v) {
-  std::string s = std::to_string(v);
-  while (s.size() > 1 && s.back() == '0') s.pop_back();
-  if (!s.empty() && s.back() == '.') s.pop_back();
-  return s;
-}
-
-// Reads `key` into `out` when present and checks its range; `out` keeps its value otherwise.
-void read_number(MapReader& r, const std::string& key, double& out, Range range = Range::kAny) {
-  const YamlValue v = r.get(key);
-  if (!v.defined()) return;
-  const std::string what = r.what() + "." + key;
-  const std::optional<double> x = v.as_double(r.sink(), what);
-  if (!x) return;
-  const char* rule = nullptr;
-  if (range == Range::kPositive && !(*x > 0.0)) rule = "must be > 0";
-  if (range == Range::kNonNegative && !(*x >= 0.0)) rule = "must be >= 0";
-  if (range == Range::kFraction && !(*x >= 0.0 && *x <= 1.0)) rule = "must be in [0, 1]";
-  if (range == Range::kPositiveFraction && !(*x > 0.0 && *x <= 1.0)) rule = "must be in (0, 1]";
-  if (rule != nullptr) {
-    r.sink().error(v.where(), what + " " + rule + ", got " + format_number(*x));
-    return;
-  }
-  out = *x;
+// Reads `key` into `out` when present and in `bounds`; `out` keeps its value otherwise.
+void read_number(MapReader& r, const std::string& key, double& out, const Bounds& bounds = kAny) {
+  out = r.optional_double(key, bounds, out);
 }
 
 void read_count(MapReader& r, const std::string& key, int& out, int min_value, int max_value) {
-  const YamlValue v = r.get(key);
-  if (!v.defined()) return;
-  const std::string what = r.what() + "." + key;
-  const std::optional<long long> x = v.as_int(r.sink(), what);
-  if (!x) return;
-  if (*x < min_value || *x > max_value) {
-    r.sink().error(v.where(), what + " must be between " + std::to_string(min_value) + " and " +
-                                  std::to_string(max_value) + ", got " + std::to_string(*x));
-    return;
-  }
-  out = static_cast<int>(*x);
+  out = static_cast<int>(r.optional_int(key, Bounds::in(min_value, max_value), out));
 }
 
 void read_bool(MapReader& r, const std::string& key, bool& out) {
   out = r.optional_bool(key, out);
 }
 
-// A string key that must be one of `choices`; returns the index of the choice, or nullopt.
-std::optional<std::size_t> read_choice(MapReader& r, const std::string& key,
-                                       const std::vector<std::string>& choices) {
-  const YamlValue v = r.get(key);
-  if (!v.defined()) return std::nullopt;
-  const std::string what = r.what() + "." + key;
-  const std::optional<std::string> s = v.as_string(r.sink(), what);
-  if (!s) return std::nullopt;
-  for (std::size_t i = 0; i < choices.size(); ++i) {
-    if (*s == choices[i]) return i;
-  }
-  std::string list;
-  for (const auto& c : choices) list += (list.empty() ? "" : ", ") + c;
-  const std::string guess = closest_match(*s, choices);
-  r.sink().error(v.where(), what + " must be one of " + list + ", got '" + *s + "'",
-                 guess.empty() ? std::string() : "did you mean '" + guess + "'?");
-  return std::nullopt;
-}
-
 void read_hull(const YamlValue& v, Hull& h, DiagnosticSink& sink) {
   MapReader r(v, sink, "hull");
-  read_number(r, "length_m", h.length_m, Range::kPositive);
-  read_number(r, "beam_m", h.beam_m, Range::kPositive);
-  read_number(r, "height_m", h.height_m, Range::kPositive);
+  read_number(r, "length_m", h.length_m, kPositive);
+  read_number(r, "beam_m", h.beam_m, kPositive);
+  read_number(r, "height_m", h.height_m, kPositive);
   read_number(r, "bottom_z_m", h.bottom_z_m);
   read_count(r, "columns_x", h.columns_x, 1, 64);
   read_count(r, "columns_y", h.columns_y, 1, 64);
@@ -92,21 +49,21 @@ void read_hull(const YamlValue& v, Hull& h, DiagnosticSink& sink) {
 
 void read_hydrodynamics(const YamlValue& v, Hydrodynamics& h, DiagnosticSink& sink) {
   MapReader r(v, sink, "hydrodynamics");
-  read_number(r, "water_density_kgpm3", h.water_density_kgpm3, Range::kPositive);
-  read_number(r, "x_u_kgps", h.x_u, Range::kNonNegative);
-  read_number(r, "x_uu_kgpm", h.x_uu, Range::kNonNegative);
-  read_number(r, "y_v_kgps", h.y_v, Range::kNonNegative);
-  read_number(r, "z_w_kgps", h.z_w, Range::kNonNegative);
-  read_number(r, "k_p_nms", h.k_p, Range::kNonNegative);
-  read_number(r, "m_q_nms", h.m_q, Range::kNonNegative);
-  read_number(r, "n_r_nms", h.n_r, Range::kNonNegative);
-  read_number(r, "n_rr_nms2", h.n_rr, Range::kNonNegative);
-  read_number(r, "crossflow_cd", h.crossflow_cd, Range::kNonNegative);
+  read_number(r, "water_density_kgpm3", h.water_density_kgpm3, kPositive);
+  read_number(r, "x_u_kgps", h.x_u, kNonNegative);
+  read_number(r, "x_uu_kgpm", h.x_uu, kNonNegative);
+  read_number(r, "y_v_kgps", h.y_v, kNonNegative);
+  read_number(r, "z_w_kgps", h.z_w, kNonNegative);
+  read_number(r, "k_p_nms", h.k_p, kNonNegative);
+  read_number(r, "m_q_nms", h.m_q, kNonNegative);
+  read_number(r, "n_r_nms", h.n_r, kNonNegative);
+  read_number(r, "n_rr_nms2", h.n_rr, kNonNegative);
+  read_number(r, "crossflow_cd", h.crossflow_cd, kNonNegative);
   read_count(r, "crossflow_strips", h.crossflow_strips, 1, 1000);
   read_bool(r, "added_mass", h.added_mass);
-  read_number(r, "added_mass_k_x", h.k_x, Range::kPositiveFraction);
-  read_number(r, "added_mass_k_y", h.k_y, Range::kPositiveFraction);
-  read_number(r, "added_mass_k_yaw", h.k_yaw, Range::kPositiveFraction);
+  read_number(r, "added_mass_k_x", h.k_x, kPositiveFraction);
+  read_number(r, "added_mass_k_y", h.k_y, kPositiveFraction);
+  read_number(r, "added_mass_k_yaw", h.k_yaw, kPositiveFraction);
   r.finish();
 }
 
@@ -118,13 +75,13 @@ void read_fan(const YamlValue& v, const std::string& what, Fan& f, DiagnosticSin
     if (auto p = pos.as_vector(sink, what + ".position_m", 3))
       f.position_m = {(*p)[0], (*p)[1], (*p)[2]};
   }
-  read_number(r, "diameter_m", f.diameter_m, Range::kPositive);
-  read_number(r, "thrust_coeff", f.thrust_coeff, Range::kNonNegative);
-  read_number(r, "power_coeff", f.power_coeff, Range::kNonNegative);
-  read_number(r, "max_speed_rps", f.max_speed_rps, Range::kPositive);
-  read_number(r, "motor_tau_s", f.motor_tau_s, Range::kPositive);
-  read_number(r, "advance_ratio_zero", f.advance_ratio_zero, Range::kPositive);
-  read_number(r, "air_density_kgpm3", f.air_density_kgpm3, Range::kPositive);
+  read_number(r, "diameter_m", f.diameter_m, kPositive);
+  read_number(r, "thrust_coeff", f.thrust_coeff, kNonNegative);
+  read_number(r, "power_coeff", f.power_coeff, kNonNegative);
+  read_number(r, "max_speed_rps", f.max_speed_rps, kPositive);
+  read_number(r, "motor_tau_s", f.motor_tau_s, kTime);
+  read_number(r, "advance_ratio_zero", f.advance_ratio_zero, kPositive);
+  read_number(r, "air_density_kgpm3", f.air_density_kgpm3, kPositive);
   const YamlValue spin = r.get("spin_direction");
   if (spin.defined()) {
     if (auto s = spin.as_int(sink, what + ".spin_direction")) {
@@ -136,25 +93,20 @@ void read_fan(const YamlValue& v, const std::string& what, Fan& f, DiagnosticSin
       }
     }
   }
-  read_number(r, "electrical_efficiency", f.electrical_efficiency, Range::kPositiveFraction);
+  read_number(r, "electrical_efficiency", f.electrical_efficiency, kPositiveFraction);
   r.finish();
 }
 
 void read_actuators(const YamlValue& v, Actuators& a, DiagnosticSink& sink) {
   MapReader r(v, sink, "actuators");
-  if (auto layout = read_choice(r, "layout", {"vectored", "differential"})) {
-    a.layout = *layout == 0 ? ActuatorLayout::kVectored : ActuatorLayout::kDifferential;
-  }
+  a.layout = r.optional_choice<ActuatorLayout>("layout", "layout",
+                                                {{"vectored", ActuatorLayout::kVectored},
+                                                 {"differential", ActuatorLayout::kDifferential}})
+                 .value_or(a.layout);
   double max_angle_deg = a.max_vector_angle_rad * 180.0 / std::numbers::pi;
-  const YamlValue angle = r.get("max_vector_angle_deg");
-  read_number(r, "max_vector_angle_deg", max_angle_deg, Range::kNonNegative);
-  if (angle.defined() && max_angle_deg >= 90.0) {
-    sink.error(angle.where(),
-               "actuators.max_vector_angle_deg must be < 90, got " + format_number(max_angle_deg));
-  } else {
-    a.max_vector_angle_rad = max_angle_deg * std::numbers::pi / 180.0;
-  }
-  read_number(r, "vector_rate_radps", a.vector_rate_radps, Range::kPositive);
+  read_number(r, "max_vector_angle_deg", max_angle_deg, Bounds{0.0, 90.0, false, true, false, {}, {}});
+  a.max_vector_angle_rad = max_angle_deg * std::numbers::pi / 180.0;
+  read_number(r, "vector_rate_radps", a.vector_rate_radps, kPositive);
   const YamlValue fans = r.get("fans");
   r.finish();
 
@@ -190,9 +142,9 @@ void read_actuators(const YamlValue& v, Actuators& a, DiagnosticSink& sink) {
 
 void read_wind(const YamlValue& v, WindDrag& w, DiagnosticSink& sink) {
   MapReader r(v, sink, "wind_drag");
-  read_number(r, "c_x_kgpm", w.c_x, Range::kNonNegative);
-  read_number(r, "c_y_kgpm", w.c_y, Range::kNonNegative);
-  read_number(r, "c_n_kg", w.c_n, Range::kNonNegative);
+  read_number(r, "c_x_kgpm", w.c_x, kNonNegative);
+  read_number(r, "c_y_kgpm", w.c_y, kNonNegative);
+  read_number(r, "c_n_kg", w.c_n, kNonNegative);
   r.finish();
 }
 
@@ -209,24 +161,25 @@ void reject_keys(MapReader& r, const std::vector<std::string>& keys, const std::
 
 void read_battery(const YamlValue& v, BatteryParams& b, DiagnosticSink& sink) {
   MapReader r(v, sink, "battery");
-  if (auto kind = read_choice(r, "model", {"distance", "energy"})) {
-    b.kind = *kind == 0 ? BatteryModelKind::kDistance : BatteryModelKind::kEnergy;
-  }
+  b.kind = r.optional_choice<BatteryModelKind>("model", "battery model",
+                                               {{"distance", BatteryModelKind::kDistance},
+                                                {"energy", BatteryModelKind::kEnergy}})
+               .value_or(b.kind);
   if (b.kind == BatteryModelKind::kDistance) {
-    read_number(r, "capacity_units", b.capacity, Range::kPositive);
-    read_number(r, "units_per_m", b.units_per_m, Range::kNonNegative);
-    read_number(r, "interval_s", b.interval_s, Range::kPositive);
-    read_number(r, "noise", b.noise, Range::kFraction);
+    read_number(r, "capacity_units", b.capacity, kPositive);
+    read_number(r, "units_per_m", b.units_per_m, kNonNegative);
+    read_number(r, "interval_s", b.interval_s, kTime);
+    read_number(r, "noise", b.noise, kFraction);
     reject_keys(r, {"capacity_wh", "hotel_load_w"}, "distance", "energy");
   } else {
     b.capacity = kDefaultEnergyCapacityWh;
-    read_number(r, "capacity_wh", b.capacity, Range::kPositive);
-    read_number(r, "hotel_load_w", b.hotel_load_w, Range::kNonNegative);
+    read_number(r, "capacity_wh", b.capacity, kPositive);
+    read_number(r, "hotel_load_w", b.hotel_load_w, kNonNegative);
     reject_keys(r, {"capacity_units", "units_per_m", "interval_s", "noise"}, "energy", "distance");
   }
   const YamlValue critical = r.get("critical_fraction");
-  read_number(r, "low_fraction", b.low_fraction, Range::kFraction);
-  read_number(r, "critical_fraction", b.critical_fraction, Range::kFraction);
+  read_number(r, "low_fraction", b.low_fraction, kFraction);
+  read_number(r, "critical_fraction", b.critical_fraction, kFraction);
   r.finish();
   if (b.critical_fraction > b.low_fraction) {
     sink.error(critical.defined() ? critical.where() : v.where(),
@@ -238,14 +191,14 @@ void read_battery(const YamlValue& v, BatteryParams& b, DiagnosticSink& sink) {
 
 void read_control(const YamlValue& v, ControlParams& c, DiagnosticSink& sink) {
   MapReader r(v, sink, "control");
-  read_number(r, "cruise_speed_mps", c.cruise_speed_mps, Range::kPositive);
-  read_number(r, "acceptance_radius_m", c.acceptance_radius_m, Range::kPositive);
-  read_number(r, "lookahead_m", c.lookahead_m, Range::kPositive);
-  read_number(r, "heading_kp_per_rad", c.heading_kp, Range::kNonNegative);
-  read_number(r, "heading_kd_s", c.heading_kd, Range::kNonNegative);
-  read_number(r, "speed_kp_s_per_m", c.speed_kp, Range::kNonNegative);
-  read_number(r, "station_radius_m", c.station_radius_m, Range::kPositive);
-  read_number(r, "station_hysteresis_m", c.station_hysteresis_m, Range::kNonNegative);
+  read_number(r, "cruise_speed_mps", c.cruise_speed_mps, kPositive);
+  read_number(r, "acceptance_radius_m", c.acceptance_radius_m, kPositive);
+  read_number(r, "lookahead_m", c.lookahead_m, kPositive);
+  read_number(r, "heading_kp_per_rad", c.heading_kp, kNonNegative);
+  read_number(r, "heading_kd_s", c.heading_kd, kNonNegative);
+  read_number(r, "speed_kp_s_per_m", c.speed_kp, kNonNegative);
+  read_number(r, "station_radius_m", c.station_radius_m, kPositive);
+  read_number(r, "station_hysteresis_m", c.station_hysteresis_m, kNonNegative);
   r.finish();
   if (c.station_hysteresis_m >= c.station_radius_m) {
     sink.error(v.where(), "control.station_hysteresis_m (" + format_number(c.station_hysteresis_m) +

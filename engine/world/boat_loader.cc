@@ -50,18 +50,10 @@ std::optional<BoatSpec> read_boat(const YamlValue& v, const WorldSpec& world,
   std::optional<Vec2> xy;
   if (pos.defined()) xy = read_vec2(pos.top(), sink, m.child("position"));
   b.yaw_rad = read_yaw(m);
-  LayeredValue battery = m.get("battery_fraction");
-  if (battery.defined()) {
-    if (auto f = battery.top().as_double(sink, m.child("battery_fraction"))) {
-      if (*f < 0.0 || *f > 1.0) {
-        sink.error(battery.where(),
-                   m.child("battery_fraction") + " must be in [0, 1], got " + format_number(*f),
-                   "the initial charge as a fraction of the battery's capacity");
-      } else {
-        b.battery_fraction = *f;
-      }
-    }
-  }
+  b.battery_fraction = m.number(
+      "battery_fraction",
+      Bounds::in(0.0, 1.0).with_hint("the initial charge as a fraction of the battery's capacity"),
+      b.battery_fraction);
   m.finish();
   if (!name || !model || !xy) return std::nullopt;
   b.name = *name;

@@ -4,6 +4,7 @@
 
 #include "engine/world/read_helpers.h"
 #include "engine/world/scenario_sections.h"
+#include "engine/world/sim_limits.h"
 #include "engine/world/world_validator.h"
 
 namespace flotilla::world {
@@ -53,12 +54,8 @@ class CommandReader {
   bool read_time(LayeredMap& m, CommandSpec* c) {
     LayeredValue t = m.get("time_s");
     if (!t.defined()) return true;  // 0: at the start
-    auto v = t.top().as_double(sink_, m.child("time_s"));
+    auto v = t.top().as_double(sink_, m.child("time_s"), time_bounds());
     if (!v) return false;
-    if (*v < 0.0) {
-      sink_.error(t.where(), m.child("time_s") + " must be >= 0, got " + format_number(*v));
-      return false;
-    }
     if (*v > sim_.duration_s) {
       sink_.warning(t.where(), "command at " + format_number(*v) +
                                    " s comes after the end of the run (" +
@@ -74,10 +71,7 @@ class CommandReader {
     auto name = b.top().as_string(sink_, m.child("boat"));
     if (!name) return false;
     if (std::find(boat_names_.begin(), boat_names_.end(), *name) == boat_names_.end()) {
-      const std::string guess = closest_match(*name, boat_names_);
-      sink_.error(b.where(), "unknown boat '" + *name + "'",
-                  guess.empty() ? "the scenario's boats are listed under boats:"
-                                : "did you mean '" + guess + "'?");
+      sink_.error(b.where(), "unknown boat '" + *name + "'", did_you_mean(*name, boat_names_));
       return false;
     }
     c->boat = *name;
@@ -166,11 +160,9 @@ class CommandReader {
       if (it == points_.end()) {
         std::vector<std::string> names;
         for (const auto& [n, xy] : points_) names.push_back(n);
-        const std::string guess = closest_match(name, names);
         sink_.error(v.where(), "unknown point '" + name + "' in " + what,
-                    guess.empty() ? "name a recharge station, assembly point, base station or "
-                                    "location of the world, or give [x, y]"
-                                  : "did you mean '" + guess + "'?");
+                    names.empty() ? "the world has no named points; give [x, y]"
+                                  : did_you_mean(name, names));
         return std::nullopt;
       }
       p = it->second;

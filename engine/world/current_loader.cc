@@ -6,11 +6,10 @@
 #include "engine/core/file_io.h"
 #include "engine/world/grid_csv.h"
 #include "engine/world/read_helpers.h"
+#include "engine/world/sim_limits.h"
 
 namespace flotilla::world {
 namespace {
-
-const std::vector<std::string> kCurrentTypes = {"uniform", "river", "vortex", "grid"};
 
 std::optional<Vec2> required_vec2(LayeredMap& m, const std::string& key) {
   LayeredValue v = m.required(key);
@@ -75,7 +74,7 @@ std::optional<TimeVariation> read_variation(const LayeredValue& value, Diagnosti
   if (!m.ok()) return std::nullopt;
   TimeVariation t;
   t.amplitude = read_bounded(m, "amplitude", Bound::kNonNegative, true).value_or(0.0);
-  t.period_s = read_bounded(m, "period_s", Bound::kPositive, true).value_or(t.period_s);
+  t.period_s = m.number("period_s", period_bounds(), true).value_or(t.period_s);
   auto deg = m.optional_double("phase_deg");
   auto rad = m.optional_double("phase_rad");
   if (deg && rad) {
@@ -94,9 +93,14 @@ CurrentSpec read_current(const LayeredValue& value, DiagnosticSink& sink) {
   if (!value.defined()) return spec;
   LayeredMap m(value, sink, "world.current");
   if (!m.ok()) return spec;
-  LayeredValue type_value = m.required("type");
   std::optional<std::string> type;
-  if (type_value.defined()) type = type_value.top().as_string(sink, m.child("type"));
+  if (m.required("type").defined()) {
+    type = m.choice<std::string>("type", "current type",
+                                 {{"uniform", "uniform"},
+                                  {"river", "river"},
+                                  {"vortex", "vortex"},
+                                  {"grid", "grid"}});
+  }
   if (type == "uniform") {
     spec.field = read_uniform(m);
   } else if (type == "river") {
@@ -106,12 +110,6 @@ CurrentSpec read_current(const LayeredValue& value, DiagnosticSink& sink) {
   } else if (type == "grid") {
     if (auto g = read_grid(m)) spec.field = std::move(*g);
   } else {
-    if (type) {
-      const std::string guess = closest_match(*type, kCurrentTypes);
-      sink.error(
-          type_value.where(), "unknown current type '" + *type + "'",
-          guess.empty() ? "one of: uniform, river, vortex, grid" : "did you mean '" + guess + "'?");
-    }
     // The keys depend on the type: without a valid type, do not report them as unknown.
     m.allow({"velocity_mps", "from", "to", "half_width_m", "max_speed_mps", "centre",
              "core_radius_m", "file"});
@@ -131,7 +129,7 @@ WindSpec read_wind(const LayeredValue& value, DiagnosticSink& sink) {
   spec.gust_stddev_mps =
       read_bounded(m, "gust_stddev_mps", Bound::kNonNegative, spec.gust_stddev_mps);
   spec.gust_time_constant_s =
-      read_bounded(m, "gust_time_constant_s", Bound::kPositive, spec.gust_time_constant_s);
+      m.number("gust_time_constant_s", period_bounds(), spec.gust_time_constant_s);
   m.finish();
   return spec;
 }

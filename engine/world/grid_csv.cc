@@ -158,13 +158,25 @@ std::optional<GridCurrent> parse_grid_csv(const std::string& text, const std::st
     return std::nullopt;
   }
 
+  // Both axes have at most rows.size() values, so the product fits 64 bits; check it before the
+  // grid is allocated (50 000 rows on a diagonal would ask for 2.5e9 samples).
+  const std::size_t cells = dx.size() * dy.size();
+  if (cells > kMaxGridSamples) {
+    sink.error({path, header_line, 1},
+               "the grid spans " + std::to_string(dx.size()) + " x " + std::to_string(dy.size()) +
+                   " = " + std::to_string(cells) + " samples, more than the " +
+                   std::to_string(kMaxGridSamples) + " a current grid may have",
+               "its " + std::to_string(rows.size()) +
+                   " rows must give one sample for every (x_m, y_m) of a regular grid");
+    return std::nullopt;
+  }
+
   GridCurrent grid;
   grid.source_path = path;
   grid.origin_m = Vec2(dx.front(), dy.front());
   grid.spacing_m = *sx;
   grid.nx = static_cast<int>(dx.size());
   grid.ny = static_cast<int>(dy.size());
-  const std::size_t cells = dx.size() * dy.size();
   grid.samples.assign(cells, Vec2(0.0, 0.0));
   std::vector<int> line_of(cells, 0);
   for (const Row& r : rows) {

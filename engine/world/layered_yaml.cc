@@ -118,6 +118,28 @@ bool LayeredMap::optional_bool(const std::string& key, bool fallback) {
   return v.top().as_bool(sink_, child(key)).value_or(fallback);
 }
 
+std::optional<double> LayeredMap::number(const std::string& key, const Bounds& bounds,
+                                         bool required_key) {
+  LayeredValue v = required_key ? required(key) : get(key);
+  if (!v.defined()) return std::nullopt;
+  return v.top().as_double(sink_, child(key), bounds);
+}
+
+double LayeredMap::number(const std::string& key, const Bounds& bounds, double fallback) {
+  return number(key, bounds, false).value_or(fallback);
+}
+
+std::optional<long long> LayeredMap::integer(const std::string& key, const Bounds& bounds,
+                                             bool required_key) {
+  LayeredValue v = required_key ? required(key) : get(key);
+  if (!v.defined()) return std::nullopt;
+  return v.top().as_int(sink_, child(key), bounds);
+}
+
+long long LayeredMap::integer(const std::string& key, const Bounds& bounds, long long fallback) {
+  return integer(key, bounds, false).value_or(fallback);
+}
+
 void LayeredMap::allow(const std::vector<std::string>& keys) {
   for (MapReader& r : readers_) r.allow(keys);
 }

@@ -50,6 +50,25 @@ class LayeredMap {
   std::optional<std::string> required_string(const std::string& key);
   std::string optional_string(const std::string& key, const std::string& fallback);
   bool optional_bool(const std::string& key, bool fallback);
+  // Bounded numbers and integers: the value when present and within `bounds`; an error at the
+  // value otherwise (and, when `required`, "missing the key" when absent).
+  std::optional<double> number(const std::string& key, const Bounds& bounds, bool required = false);
+  double number(const std::string& key, const Bounds& bounds, double fallback);
+  std::optional<long long> integer(const std::string& key, const Bounds& bounds,
+                                   bool required = false);
+  long long integer(const std::string& key, const Bounds& bounds, long long fallback);
+  // An integer setting that must fit `int`, e.g. a count (bounds within int's range).
+  int int_value(const std::string& key, const Bounds& bounds, int fallback) {
+    return static_cast<int>(integer(key, bounds, static_cast<long long>(fallback)));
+  }
+  // The enum named by `key` (nullopt when absent, or unknown after an error; see read_choice).
+  template <typename T>
+  std::optional<T> choice(const std::string& key, const std::string& noun,
+                          const Choices<T>& choices) {
+    LayeredValue v = get(key);
+    if (!v.defined()) return std::nullopt;
+    return read_choice(v.top(), sink_, child(key), noun, choices);
+  }
 
   void allow(const std::vector<std::string>& keys);
   void finish();  // unknown keys of every layer

@@ -2,15 +2,8 @@
 #include "engine/world/read_helpers.h"
 
 #include <cmath>
-#include <cstdio>
 
 namespace flotilla::world {
-
-std::string format_number(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
 
 std::string format_point(const Vec2& p) {
   return "(" + format_number(p.x()) + ", " + format_number(p.y()) + ")";
@@ -79,20 +72,13 @@ std::optional<PolygonSource> read_polygon(const YamlValue& v, DiagnosticSink& si
   return out;
 }
 
+Bounds bounds_of(Bound bound) {
+  return bound == Bound::kPositive ? Bounds::positive() : Bounds::non_negative();
+}
+
 std::optional<double> read_bounded(LayeredMap& m, const std::string& key, Bound bound,
                                    bool required) {
-  LayeredValue v = required ? m.required(key) : m.get(key);
-  if (!v.defined()) return std::nullopt;
-  auto d = v.top().as_double(m.sink(), m.child(key));
-  if (!d) return std::nullopt;
-  const bool ok = bound == Bound::kPositive ? *d > 0.0 : *d >= 0.0;
-  if (!ok) {
-    m.sink().error(v.where(), m.child(key) +
-                                  (bound == Bound::kPositive ? " must be > 0" : " must be >= 0") +
-                                  ", got " + format_number(*d));
-    return std::nullopt;
-  }
-  return d;
+  return m.number(key, bounds_of(bound), required);
 }
 
 double read_bounded(LayeredMap& m, const std::string& key, Bound bound, double fallback) {

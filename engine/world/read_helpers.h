@@ -20,8 +20,7 @@ struct PolygonSource {
   std::vector<SourceLocation> point_where;
 };
 
-// "12.5", "-3", "0.004" (shortest round form, for messages).
-std::string format_number(double v);
+using flotilla::format_number;  // "12.5", "-3", "0.004" (engine/core/diagnostics.h)
 // "(12.5, -3)".
 std::string format_point(const Vec2& p);
 
@@ -33,8 +32,10 @@ std::optional<Vec2> read_vec2(const YamlValue& v, DiagnosticSink& sink, const st
 std::optional<PolygonSource> read_polygon(const YamlValue& v, DiagnosticSink& sink,
                                           const std::string& what);
 
-// Optional number checked against a bound: "<what> must be > 0, got -1" at the value.
+// Optional number checked against a bound: "<what> must be > 0, got -1" at the value. Times, rates
+// and counts use LayeredMap::number / integer with the bounds of sim_limits.h instead.
 enum class Bound { kPositive, kNonNegative };
+Bounds bounds_of(Bound bound);
 std::optional<double> read_bounded(LayeredMap& m, const std::string& key, Bound bound,
                                    bool required);
 double read_bounded(LayeredMap& m, const std::string& key, Bound bound, double fallback);

@@ -5,6 +5,7 @@
 
 #include "engine/world/read_helpers.h"
 #include "engine/world/scenario_sections.h"
+#include "engine/world/sim_limits.h"
 
 namespace flotilla::world {
 namespace {
@@ -37,8 +38,9 @@ std::optional<double> read_dt(LayeredMap& m) {
     dt = parse_fraction(v.top().node().Scalar());
   if (!dt) dt = v.top().as_double(m.sink(), m.child("dt_s"));
   if (!dt) return std::nullopt;
-  if (!(*dt > 0.0) || !std::isfinite(*dt)) {
-    m.sink().error(v.where(), m.child("dt_s") + " must be > 0, got " + format_number(*dt));
+  const Bounds bounds = dt_bounds();
+  if (!std::isfinite(*dt) || !bounds.contains(*dt)) {
+    m.sink().error(v.where(), bounds.violation(m.child("dt_s"), *dt), bounds.hint(*dt));
     return std::nullopt;
   }
   return dt;
@@ -74,19 +76,9 @@ SimSettings read_sim(const LayeredValue& value, DiagnosticSink& sink) {
   if (!value.defined()) return s;
   LayeredMap m(value, sink, "sim");
   if (!m.ok()) return s;
-  LayeredValue fidelity = m.get("fidelity");
-  if (fidelity.defined()) {
-    auto f = fidelity.top().as_string(sink, m.child("fidelity"));
-    if (f == "full") {
-      s.fidelity = Fidelity::kFull;
-    } else if (f == "planar") {
-      s.fidelity = Fidelity::kPlanar;
-    } else if (f) {
-      const std::string guess = closest_match(*f, {"full", "planar"});
-      sink.error(fidelity.where(), "unknown fidelity '" + *f + "'",
-                 guess.empty() ? "one of: full, planar" : "did you mean '" + guess + "'?");
-    }
-  }
+  s.fidelity = m.choice<Fidelity>("fidelity", "fidelity",
+                                  {{"full", Fidelity::kFull}, {"planar", Fidelity::kPlanar}})
+                   .value_or(s.fidelity);
   s.dt_s = s.fidelity == Fidelity::kFull ? kFullDt_s : kPlanarDt_s;
   const auto dt = read_dt(m);
   if (dt) s.dt_s = *dt;
@@ -95,19 +87,11 @@ SimSettings read_sim(const LayeredValue& value, DiagnosticSink& sink) {
                  "sim.dt_s " + format_number(*dt) + " s is coarse for full fidelity",
                  "the 6-DOF hull wants about 1/240 s; use fidelity: planar for large steps");
   }
-  LayeredValue seed = m.get("seed");
-  if (seed.defined()) {
-    if (auto v = seed.top().as_int(sink, m.child("seed"))) {
-      if (*v < 0) {
-        sink.error(seed.where(), "sim.seed must be >= 0, got " + std::to_string(*v));
-      } else {
-        s.seed = static_cast<std::uint64_t>(*v);
-      }
-    }
-  }
-  s.duration_s = read_bounded(m, "duration_s", Bound::kPositive, s.duration_s);
-  s.control_rate_hz = read_bounded(m, "control_rate_hz", Bound::kPositive, s.control_rate_hz);
-  s.record_rate_hz = read_bounded(m, "record_rate_hz", Bound::kPositive, s.record_rate_hz);
+  s.seed = static_cast<std::uint64_t>(
+      m.integer("seed", Bounds::non_negative(), static_cast<long long>(s.seed)));
+  s.duration_s = m.number("duration_s", period_bounds(), s.duration_s);
+  s.control_rate_hz = m.number("control_rate_hz", rate_bounds(), s.control_rate_hz);
+  s.record_rate_hz = m.number("record_rate_hz", rate_bounds(), s.record_rate_hz);
   s.stop_when_idle = m.optional_bool("stop_when_idle", s.stop_when_idle);
   const SourceLocation dt_where = dt ? m.get("dt_s").where() : SourceLocation{};
   check_rate(m, "control_rate_hz", s.control_rate_hz, s.dt_s, dt_where);

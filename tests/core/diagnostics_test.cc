@@ -41,5 +41,25 @@ TEST(Diagnostics, ClosestMatchSuggestsNearNamesOnly) {
   EXPECT_EQ(closest_match("zzzzzzzz", {"current", "wind"}), "");
 }
 
+TEST(Diagnostics, DidYouMeanIsTheOneHintForUnknownNames) {
+  EXPECT_EQ(did_you_mean("plannar", {"full", "planar"}), "did you mean 'planar'?");
+  EXPECT_EQ(did_you_mean("zzz", {"full", "planar"}), "one of: full, planar");
+  EXPECT_EQ(did_you_mean("zzz", {"a1", "b2"}, "allowed keys"), "allowed keys: a1, b2");
+  EXPECT_EQ(did_you_mean("zzz", {}), "there are none");
+  std::vector<std::string> many;
+  for (int i = 0; i < 25; ++i) many.push_back("location" + std::to_string(i));
+  const std::string hint = did_you_mean("qqqqqqqqqqqqqqqqqqqqqq", many);
+  EXPECT_EQ(hint.substr(0, 30), "one of: location0, location1, ");
+  EXPECT_NE(hint.find("location19, ... (25 in all)"), std::string::npos) << hint;
+  EXPECT_EQ(hint.find("location20"), std::string::npos) << hint;
+}
+
+TEST(Diagnostics, FormatNumberIsShortAndRound) {
+  EXPECT_EQ(format_number(12.5), "12.5");
+  EXPECT_EQ(format_number(-3), "-3");
+  EXPECT_EQ(format_number(1e300), "1e+300");
+  EXPECT_EQ(format_number(1.0 / 240.0), "0.00416667");
+}
+
 }  // namespace
 }  // namespace flotilla

@@ -92,5 +92,60 @@ TEST(YamlReader, NotAMapping) {
             "l.yaml:1:1: error: scenario must be a mapping (key: value), got a list");
 }
 
+// The formatted diagnostics of `sink`, one per line.
+std::string formatted(const DiagnosticSink& sink) {
+  std::string out;
+  for (const Diagnostic& d : sink.diagnostics()) out += (out.empty() ? "" : "\n") + d.format();
+  return out;
+}
+
+TEST(YamlReaderBounds, NamesTheEndThatWasCrossed) {
+  YamlValue v = load_yaml_text("a: 2e9\nb: -1\nc: 0\nd: 1.5\ne: 5\n", "b.yaml");
+  DiagnosticSink sink;
+  MapReader m(v, sink, "r");
+  EXPECT_EQ(m.optional_double("a", Bounds::positive(1e7).hint_above("too long"), 3.0), 3.0);
+  EXPECT_EQ(m.optional_double("b", Bounds::non_negative(), 3.0), 3.0);
+  EXPECT_EQ(m.optional_double("c", Bounds::at_least(1e-5, 1.0), 3.0), 3.0);
+  EXPECT_EQ(m.optional_double("d", Bounds::in(0.0, 1.0), 3.0), 3.0);
+  EXPECT_EQ(m.optional_double("e", Bounds::in(0.0, 10.0), 3.0), 5.0);
+  EXPECT_EQ(formatted(sink),
+            "b.yaml:1:4: error: r.a must be <= 1e+07, got 2e+09\n  hint: too long\n"
+            "b.yaml:2:4: error: r.b must be >= 0, got -1\n"
+            "b.yaml:3:4: error: r.c must be > 0, got 0\n"
+            "b.yaml:4:4: error: r.d must be in [0, 1], got 1.5");
+}
+
+TEST(YamlReaderBounds, IntegersAreCheckedAsIntegers) {
+  YamlValue v = load_yaml_text("n: 2.5\nm: 100000\nk: 1\nj: 7\n", "i.yaml");
+  DiagnosticSink sink;
+  MapReader m(v, sink, "r");
+  EXPECT_EQ(m.optional_int("n", Bounds::in(0, 10), 4), 4);
+  EXPECT_EQ(m.optional_int("m", Bounds::in(0, 10000), 4), 4);
+  EXPECT_EQ(m.optional_int("k", Bounds::at_least(2, 10).hint_below("two at least"), 4), 4);
+  EXPECT_EQ(m.optional_int("j", Bounds::in(0, 10), 4), 7);
+  EXPECT_EQ(formatted(sink),
+            "i.yaml:1:4: error: r.n must be an integer, got '2.5'\n"
+            "i.yaml:2:4: error: r.m must be between 0 and 10000, got 100000\n"
+            "i.yaml:3:4: error: r.k must be >= 2, got 1\n  hint: two at least");
+}
+
+enum class Colour { kRed, kGreen };
+
+TEST(YamlReaderChoice, OneFormatForEveryEnum) {
+  YamlValue v = load_yaml_text("a: green\nb: gren\nc: blue\nd: [1]\n", "c.yaml");
+  DiagnosticSink sink;
+  MapReader m(v, sink, "r");
+  const Choices<Colour> colours = {{"red", Colour::kRed}, {"green", Colour::kGreen}};
+  EXPECT_EQ(m.optional_choice("a", "colour", colours), Colour::kGreen);
+  EXPECT_EQ(m.optional_choice("b", "colour", colours), std::nullopt);
+  EXPECT_EQ(m.optional_choice("c", "colour", colours), std::nullopt);
+  EXPECT_EQ(m.optional_choice("d", "colour", colours), std::nullopt);
+  EXPECT_EQ(m.optional_choice("absent", "colour", colours), std::nullopt);
+  EXPECT_EQ(formatted(sink),
+            "c.yaml:2:4: error: r.b: unknown colour 'gren'\n  hint: did you mean 'green'?\n"
+            "c.yaml:3:4: error: r.c: unknown colour 'blue'\n  hint: one of: red, green\n"
+            "c.yaml:4:4: error: r.d must be a string, got a list");
+}
+
 }  // namespace
 }  // namespace flotilla

@@ -141,5 +141,85 @@ TEST_F(MissionLoaderError, PlanErrorsArePlanFileErrors) {
   EXPECT_NE(e.find((dir_ / "bad.yaml").string() + ":"), std::string::npos) << e;
 }
 
+TEST_F(MissionLoaderError, AlarmCountMustBeAWholeNumber) {
+  const std::string e = errors(plan() + "  incidents:\n    general_alarm: {count: 2.5}\n");
+  EXPECT_NE(e.find(at(13, 28) +
+                   "mission.incidents.general_alarm.count must be an integer, got '2.5'"),
+            std::string::npos)
+      << e;
+}
+
+TEST_F(MissionLoaderError, AlarmCountHasAnUpperBound) {
+  const std::string e = errors(plan() + "  incidents:\n    general_alarm: {count: 1e300}\n");
+  EXPECT_NE(e.find(at(13, 28) +
+                   "mission.incidents.general_alarm.count must be an integer, got '1e300'"),
+            std::string::npos)
+      << e;
+  const std::string big = errors(plan() + "  incidents:\n    general_alarm: {count: 20000}\n");
+  EXPECT_NE(big.find(at(13, 28) +
+                     "mission.incidents.general_alarm.count must be between 0 and 10000, got "
+                     "20000"),
+            std::string::npos)
+      << big;
+}
+
+TEST_F(MissionLoaderError, BoatsInsideMustBeAWholeNumber) {
+  const std::string e =
+      errors(plan() + "  incidents:\n    dangerous_area: {area: reeds, boats_inside: 2.5}\n");
+  EXPECT_NE(e.find(at(13, 49) +
+                   "mission.incidents.dangerous_area.boats_inside must be an integer, got '2.5'"),
+            std::string::npos)
+      << e;
+}
+
+TEST_F(MissionLoaderError, ClickWeightsAreBoundedIntegers) {
+  const std::string e =
+      errors(plan() + "  operator: {clicks_per_point: 1.5, clicks_per_boat: -1, "
+                      "clicks_per_button: 1e12}\n");
+  EXPECT_NE(e.find(at(12, 32) + "mission.operator.clicks_per_point must be an integer, got '1.5'"),
+            std::string::npos)
+      << e;
+  EXPECT_NE(e.find(at(12, 54) + "mission.operator.clicks_per_boat must be between 0 and 10000, "
+                                "got -1"),
+            std::string::npos)
+      << e;
+  EXPECT_NE(e.find("mission.operator.clicks_per_button must be an integer, got '1e12'"),
+            std::string::npos)
+      << e;
+}
+
+TEST_F(MissionLoaderError, RandomLocationCountIsABoundedInteger) {
+  const std::string e = errors(plan() + "  locations: {random: 0}\n");
+  EXPECT_NE(e.find(at(12, 23) + "mission.locations.random must be between 1 and 10000, got 0"),
+            std::string::npos)
+      << e;
+}
+
+TEST_F(MissionLoaderError, TimesHaveTheLongestRunAsUpperBound) {
+  const std::string e = errors(plan() + "  join: [{boat: a, time_s: 1e300}]\n");
+  EXPECT_NE(e.find(at(12, 28) + "mission.join entry.time_s must be <= 1e+07, got 1e+300\n"
+                                "  hint: runs are at most 1e+07 s (about 115 days) long"),
+            std::string::npos)
+      << e;
+  const std::string r = errors(plan() + "  operator: {reaction_delay_s: 1e300}\n");
+  EXPECT_NE(r.find("mission.operator.reaction_delay_s must be <= 1e+07, got 1e+300"),
+            std::string::npos)
+      << r;
+  const std::string w =
+      errors(plan() + "  incidents:\n    general_alarm: {count: 1, window_s: [0, 1e300]}\n");
+  EXPECT_NE(w.find("mission.incidents.general_alarm.window_s must be [start, end] with 0 <= "
+                   "start < end <= 1e+07"),
+            std::string::npos)
+      << w;
+}
+
+TEST_F(MissionLoaderError, UnknownBidListsTheChoices) {
+  const std::string e = errors(plan() + "  allocation: {bid: zzzzzzzzzzzzzz}\n");
+  EXPECT_NE(e.find(at(12, 21) + "mission.allocation.bid: unknown bid 'zzzzzzzzzzzzzz'\n"
+                                "  hint: one of: cost_increase, total_cost"),
+            std::string::npos)
+      << e;
+}
+
 }  // namespace
 }  // namespace flotilla::mission

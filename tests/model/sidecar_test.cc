@@ -134,8 +134,7 @@ TEST(Sidecar, DifferentialFansAreNamedLeftAndRight) {
 
 TEST(Sidecar, UnknownLayout) {
   EXPECT_EQ(errors("actuators:\n  layout: diferential\n"),
-            "models/boat/boat.yaml:2:11: error: actuators.layout must be one of vectored, "
-            "differential, got 'diferential'\n"
+            "models/boat/boat.yaml:2:11: error: actuators.layout: unknown layout 'diferential'\n"
             "  hint: did you mean 'differential'?");
 }
 

@@ -83,7 +83,7 @@ TEST(CurrentError, UnknownTypeWithHint) {
   TempDir dir;
   EXPECT_EQ(load_errors(dir, square_world("  current: {type: rivr}\n") + testing::kOneBoat),
             dir.file("s.yaml") +
-                ":4:19: error: unknown current type 'rivr'\n"
+                ":4:19: error: world.current.type: unknown current type 'rivr'\n"
                 "  hint: did you mean 'river'?");
 }
 

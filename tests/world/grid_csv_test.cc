@@ -53,6 +53,15 @@ TEST(GridCsvError, NotANumberPointsAtTheColumn) {
             "g.csv:3:7: error: u_mps must be a finite number, got 'fast'");
 }
 
+TEST(GridCsvError, RowsOnADiagonalAreTooLargeAGridNotABadAlloc) {
+  std::string text = "x_m,y_m,u_mps,v_mps\n";
+  for (int i = 0; i < 50000; ++i) text += std::to_string(i) + "," + std::to_string(i) + ",0,0\n";
+  EXPECT_EQ(csv_errors(text),
+            "g.csv:1:1: error: the grid spans 50000 x 50000 = 2500000000 samples, more than the "
+            "4000000 a current grid may have\n"
+            "  hint: its 50000 rows must give one sample for every (x_m, y_m) of a regular grid");
+}
+
 TEST(GridCsvError, NonFiniteNumber) {
   EXPECT_EQ(csv_errors("x_m,y_m,u_mps,v_mps\n0,0,nan,0\n"),
             "g.csv:2:5: error: u_mps must be a finite number, got 'nan'");

@@ -126,7 +126,7 @@ TEST_F(ScenarioError, YawGivenTwice) {
 
 TEST_F(ScenarioError, UnknownFidelity) {
   EXPECT_EQ(sim_errors("sim: {fidelity: plannar}\n"),
-            at(7, 17) + "unknown fidelity 'plannar'\n  hint: did you mean 'planar'?");
+            at(7, 17) + "sim.fidelity: unknown fidelity 'plannar'\n  hint: did you mean 'planar'?");
 }
 
 TEST_F(ScenarioError, NonPositiveDt) {
