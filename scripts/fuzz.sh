@@ -1,8 +1,11 @@
 #!/usr/bin/env bash
-# Builds the libFuzzer targets (the `fuzz` preset: clang, FLOTILLA_FUZZ=ON) and runs each for $1
-# seconds (default 60), seeded with the plans of plans/ (and for the PNML importer with
-# ../shared/data/pnml models when present). Exits non-zero when a fuzzer finds a crash
-# (the input is kept under <build>/artifacts/). FLOTILLA_FUZZ_BUILD_DIR picks another build folder.
+# Builds the libFuzzer targets (the `fuzz` preset: clang, FLOTILLA_FUZZ=ON) and runs each of the
+# four for $1 seconds (default 60; CI gives 45, so about 3 minutes in all), seeded with the plans of
+# plans/ (the PNML importer with ../shared/data/pnml models when present, the scenario loader with
+# worlds/ and tests/mission/data/, the trace reader with tests/render/data/small.trace). Exits
+# non-zero when a fuzzer finds a crash (the input is kept under <build>/artifacts/).
+# FLOTILLA_FUZZ_BUILD_DIR picks another build folder; FLOTILLA_FUZZERS (space-separated) runs only
+# some of them.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds="${1:-60}"
@@ -15,14 +18,23 @@ else
   cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
     -DFLOTILLA_FUZZ=ON -DFLOTILLA_BUILD_TESTS=OFF -DFLOTILLA_BUILD_BENCH=OFF >/dev/null
 fi
-fuzzers=(plan_loader_fuzzer pnml_fuzzer)
+read -r -a fuzzers <<<"${FLOTILLA_FUZZERS:-plan_loader_fuzzer pnml_fuzzer scenario_loader_fuzzer trace_reader_fuzzer}"
 cmake --build "$build" --target "${fuzzers[@]}" -j "$jobs"
 
 mkdir -p "$build/artifacts"
 for fuzzer in "${fuzzers[@]}"; do
   corpus="$build/corpus/$fuzzer"
   mkdir -p "$corpus"
-  if [[ "$fuzzer" == pnml_fuzzer ]]; then
+  max_len=8192
+  if [[ "$fuzzer" == scenario_loader_fuzzer ]]; then
+    max_len=16384
+    for f in worlds/*.yaml tests/mission/data/*.yaml; do
+      cp "$f" "$corpus/$(basename "$(dirname "$f")")-$(basename "$f")"
+    done
+  elif [[ "$fuzzer" == trace_reader_fuzzer ]]; then
+    max_len=16384
+    cp tests/render/data/small.trace "$corpus/small.trace"
+  elif [[ "$fuzzer" == pnml_fuzzer ]]; then
     # Seeds: the small contest models (when ../shared is there) and one written here.
     printf '%s' '<pnml><net id="n" type="ptnet"><place id="p"><initialMarking><text>1</text></initialMarking></place><transition id="t"/><arc id="a" source="p" target="t"><inscription><text>1</text></inscription></arc></net></pnml>' >"$corpus/seed.pnml"
     for m in ../shared/data/pnml/*/model.pnml; do
@@ -34,7 +46,7 @@ for fuzzer in "${fuzzers[@]}"; do
     cp plans/*.yaml "$corpus/"
   fi
   echo "fuzz: running $fuzzer for ${seconds}s"
-  "$build/bin/$fuzzer" -max_total_time="$seconds" -max_len=8192 -timeout=20 -rss_limit_mb=2048 \
+  "$build/bin/$fuzzer" -max_total_time="$seconds" -max_len="$max_len" -timeout=20 -rss_limit_mb=2048 \
     -artifact_prefix="$build/artifacts/$fuzzer-" -print_final_stats=1 "$corpus"
 done
 echo "fuzz: no crash"

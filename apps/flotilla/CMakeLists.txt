@@ -34,7 +34,7 @@ add_library(flotilla_embedded STATIC ${CMAKE_CURRENT_BINARY_DIR}/embedded_data.c
 add_library(flotilla::embedded ALIAS flotilla_embedded)
 target_link_libraries(flotilla_embedded PUBLIC flotilla::core)
 
-add_executable(flotilla main.cc command_registry.cc progress_bar.cc sanitizer_options.cc ${FLOTILLA_COMMAND_SOURCES})
+add_executable(flotilla main.cc cli_options.cc command_registry.cc progress_bar.cc sanitizer_options.cc ${FLOTILLA_COMMAND_SOURCES})
 target_link_libraries(flotilla PRIVATE flotilla::embedded CLI11::CLI11 nlohmann_json::nlohmann_json)
 foreach(lib spn world model fields physics sim planning mission render render_live)
   if(TARGET flotilla_${lib})

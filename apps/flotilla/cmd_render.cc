@@ -7,6 +7,7 @@
 #include <csignal>
 #include <iostream>
 
+#include "apps/flotilla/cli_options.h"
 #include "apps/flotilla/command_registry.h"
 #include "apps/flotilla/progress_bar.h"
 #include "apps/flotilla/run_scenario.h"
@@ -184,8 +185,8 @@ const CommandRegistration kRegistration(15, [](CLI::App& app) {
   sub->add_option("--camera", c->job.camera, "top (default), chase:BOAT or free");
   sub->add_option("--quality", c->job.quality, "draft, normal (default) or high");
   sub->add_option("--backend", c->job.backend, "OpenGL context: osmesa (default) or egl");
-  sub->add_option("--seed", c->seed, "Master seed (simulating only)");
-  sub->add_option("--duration", c->duration_s, "Simulated seconds (simulating only)");
+  add_seed_option(*sub, c->seed, "Master seed (simulating only)");
+  add_duration_option(*sub, c->duration_s, "Simulated seconds (simulating only)");
   sub->add_option("--fidelity", c->fidelity, "full or planar (simulating only)")
       ->check(CLI::IsMember({"full", "planar"}));
   sub->add_flag("-q,--quiet", c->quiet, "No progress bar");

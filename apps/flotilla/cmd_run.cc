@@ -12,6 +12,7 @@
 #include <iostream>
 #include <optional>
 
+#include "apps/flotilla/cli_options.h"
 #include "apps/flotilla/command_registry.h"
 #include "apps/flotilla/progress_bar.h"
 #include "apps/flotilla/run_scenario.h"
@@ -223,8 +224,8 @@ const CommandRegistration kRegistration(10, [](CLI::App& app) {
   sub->add_option("scenario", opts->scenario,
                   "Scenario file (YAML, docs/world-format.md, docs/mission-format.md); default: "
                   "builtin:worlds/clv_lake.yaml");
-  sub->add_option("--seed", opts->seed, "Master seed (overrides the scenario's)");
-  sub->add_option("--duration", opts->duration_s, "Simulated seconds (overrides the scenario's)");
+  add_seed_option(*sub, opts->seed, "Master seed (overrides the scenario's)");
+  add_duration_option(*sub, opts->duration_s, "Simulated seconds (overrides the scenario's)");
   sub->add_option("--fidelity", opts->fidelity, "full (6-DOF, 240 Hz) or planar (x, y, yaw, 40 Hz)")
       ->check(CLI::IsMember({"full", "planar"}));
   sub->add_option("--trace", opts->trace_path,

@@ -18,6 +18,8 @@ std::map<std::string, std::string_view>& builtin_files() {
 
 bool is_builtin(const std::string& path) { return path.starts_with(kBuiltinPrefix); }
 
+bool g_builtin_only = false;
+
 // Lexically normalises "a/b/../c" for builtin paths (no filesystem access).
 std::string normalise(const std::string& path) {
   return std::filesystem::path(path).lexically_normal().generic_string();
@@ -29,6 +31,8 @@ void register_builtin_file(std::string relative_path, std::string_view bytes) {
   builtin_files()[std::string(kBuiltinPrefix) + normalise(relative_path)] = bytes;
 }
 
+void set_builtin_files_only(bool on) { g_builtin_only = on; }
+
 std::optional<std::string> read_file(const std::string& path) {
   if (is_builtin(path)) {
     const std::string key = std::string(kBuiltinPrefix) + normalise(path.substr(kBuiltinPrefix.size()));
@@ -36,6 +40,7 @@ std::optional<std::string> read_file(const std::string& path) {
     if (it == builtin_files().end()) return std::nullopt;
     return std::string(it->second);
   }
+  if (g_builtin_only) return std::nullopt;
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) return std::nullopt;
   std::ifstream in(path, std::ios::binary);
@@ -48,6 +53,7 @@ std::optional<std::string> read_file(const std::string& path) {
 
 bool file_exists(const std::string& path) {
   if (is_builtin(path)) return read_file(path).has_value();
+  if (g_builtin_only) return false;
   std::error_code ec;
   return std::filesystem::is_regular_file(path, ec);
 }

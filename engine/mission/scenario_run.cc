@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "engine/sim/scenario_setup.h"
+#include "engine/world/sim_limits.h"
 
 namespace flotilla::mission {
 
@@ -17,7 +18,8 @@ ScenarioRun::~ScenarioRun() = default;
 void ScenarioRun::build(const RunOverrides& o) {
   world::ScenarioSpec& s = scenario_->scenario;  // the loader applied the seed
   if (o.duration_s) {
-    if (!(*o.duration_s > 0.0)) throw std::invalid_argument("--duration must be positive");
+    const std::string problem = world::duration_override_problem(*o.duration_s);
+    if (!problem.empty()) throw std::invalid_argument(problem);
     s.sim.duration_s = *o.duration_s;
   }
   if (o.fidelity && *o.fidelity != s.sim.fidelity) {

@@ -16,7 +16,7 @@ namespace flotilla::mission {
 
 struct RunOverrides {
   std::optional<std::uint64_t> seed;
-  std::optional<double> duration_s;  // must be > 0
+  std::optional<double> duration_s;  // (0, world::kMaxDuration_s]: see duration_override_problem
   std::optional<world::Fidelity> fidelity;
 };
 

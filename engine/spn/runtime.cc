@@ -6,6 +6,24 @@
 #include <stdexcept>
 
 namespace flotilla::spn {
+namespace {
+
+// Sets the runtime's busy flag for a scope and clears it on the way out, also when a handler (or
+// anything in the cascade) throws, so the runtime stays usable after the exception.
+class BusyGuard {
+ public:
+  explicit BusyGuard(bool& busy) : busy_(busy), was_(busy) { busy_ = true; }
+  ~BusyGuard() { busy_ = was_; }
+  BusyGuard(const BusyGuard&) = delete;
+  BusyGuard& operator=(const BusyGuard&) = delete;
+
+ private:
+  bool& busy_;
+  bool was_;
+};
+
+}  // namespace
+
 
 const char* to_string(InstanceStatus s) {
   switch (s) {
@@ -63,31 +81,34 @@ ProxyId Runtime::add_proxy(const std::string& name) {
   r.kind = RecordKind::kProxyJoined;
   r.text = name;
   record(std::move(r));
-  busy_ = true;
-  for (std::size_t i = 0; i < state_.instances.size(); ++i) {
-    const InstanceState& s = state_.instances[i];
-    if (s.parent != 0 || s.status != InstanceStatus::kRunning) continue;
-    const int join = plan_of(s).join_place;
-    if (join >= 0) enter_place(s.id, join, {Token::of_proxy(id)});
+  {
+    BusyGuard busy(busy_);
+    for (std::size_t i = 0; i < state_.instances.size(); ++i) {
+      const InstanceState& s = state_.instances[i];
+      if (s.parent != 0 || s.status != InstanceStatus::kRunning) continue;
+      const int join = plan_of(s).join_place;
+      if (join >= 0) enter_place(s.id, join, {Token::of_proxy(id)});
+    }
+    cascade();
   }
-  cascade();
-  busy_ = false;
   run_commands();
   return id;
 }
 
 InstanceId Runtime::start() {
   require_idle("start");
-  busy_ = true;
-  const InstanceId id = create_instance(0, 0, -1, -1, SubMissionMode::kDynamic);
-  Record r;
-  r.kind = RecordKind::kPlanStarted;
-  r.instance = id;
-  r.plan = 0;
-  record(std::move(r));
-  enter_initial_marking(id);
-  cascade();
-  busy_ = false;
+  InstanceId id = 0;
+  {
+    BusyGuard busy(busy_);
+    id = create_instance(0, 0, -1, -1, SubMissionMode::kDynamic);
+    Record r;
+    r.kind = RecordKind::kPlanStarted;
+    r.instance = id;
+    r.plan = 0;
+    record(std::move(r));
+    enter_initial_marking(id);
+    cascade();
+  }
   run_commands();
   return id;
 }
@@ -259,10 +280,11 @@ void Runtime::begin_command(InstanceId mission, const char* name) {
 
 void Runtime::restart(InstanceId mission, bool hard) {
   begin_command(mission, hard ? "hard_restart" : "soft_restart");
-  busy_ = true;
-  reset_instance(mission, hard);
-  cascade();
-  busy_ = false;
+  {
+    BusyGuard busy(busy_);
+    reset_instance(mission, hard);
+    cascade();
+  }
   run_commands();
 }
 
@@ -453,9 +475,10 @@ void Runtime::deliver(const std::shared_ptr<const InputEvent>& event, ClassId cl
   r.count = matched;
   r.event = event;
   record(std::move(r));
-  busy_ = true;
-  cascade();
-  busy_ = false;
+  {
+    BusyGuard busy(busy_);
+    cascade();
+  }
   run_commands();
 }
 

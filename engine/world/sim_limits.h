@@ -44,9 +44,11 @@ inline Bounds count_bounds(long long min) { return Bounds::in(min, kMaxCount); }
 
 // The message for a --duration override outside (0, kMaxDuration_s], or "" when it is fine.
 inline std::string duration_override_problem(double duration_s) {
-  const Bounds b = period_bounds();
-  if (b.contains(duration_s)) return "";
-  return b.violation("--duration", duration_s) + " (" + b.hint(duration_s) + ")";
+  if (!(duration_s > 0.0)) return "--duration must be positive, got " + format_number(duration_s);
+  if (!(duration_s <= kMaxDuration_s)) {
+    return "--duration must be at most 1e+07 s (about 115 days), got " + format_number(duration_s);
+  }
+  return "";
 }
 
 }  // namespace flotilla::world

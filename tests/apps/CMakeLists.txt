@@ -4,3 +4,11 @@ flotilla_test(cli_tests
   DEPS flotilla::sim nlohmann_json::nlohmann_json)
 add_dependencies(cli_tests flotilla)
 target_compile_definitions(cli_tests PRIVATE FLOTILLA_BINARY="$<TARGET_FILE:flotilla>")
+
+# Command-line errors (one line, exit 2; bugs exit 1) and the shared option parsers.
+flotilla_test(cli_error_tests
+  SOURCES cli_errors_test.cc cli_options_test.cc ${PROJECT_SOURCE_DIR}/apps/flotilla/cli_options.cc
+          ${PROJECT_SOURCE_DIR}/apps/flotilla/command_registry.cc
+  DEPS flotilla::world flotilla::embedded CLI11::CLI11)
+add_dependencies(cli_error_tests flotilla)
+target_compile_definitions(cli_error_tests PRIVATE FLOTILLA_BINARY="$<TARGET_FILE:flotilla>")

@@ -199,6 +199,22 @@ TEST(Lifecycle, HandlersMayOnlyPost) {
   EXPECT_TRUE(threw);
 }
 
+TEST(Lifecycle, AHandlerThatThrowsLeavesTheRuntimeUsable) {
+  Runtime rt(plan("timer.yaml", kTimer));
+  int calls = 0;
+  rt.on_output("StartTimer", [&](const OutputEvent&) {
+    if (++calls == 1) throw std::runtime_error("handler failed");
+  });
+  EXPECT_THROW(rt.start(), std::runtime_error);
+  // Before the busy flag had a guard, every later call threw "called from an output-event handler".
+  EXPECT_NO_THROW(rt.add_proxy("x"));
+  EXPECT_NO_THROW(rt.on_output("StartTimer", [](const OutputEvent&) {}));
+  InstanceId second = 0;
+  EXPECT_NO_THROW(second = rt.start());
+  EXPECT_NE(second, 0u);
+  EXPECT_EQ(calls, 2);
+}
+
 constexpr const char* kLivelock = R"(
 flotilla_plan: 1
 name: livelock
