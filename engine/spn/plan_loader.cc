@@ -2,6 +2,7 @@
 // resolution, type checks and derived indices. Structural checks live in plan_validator.cc.
 #include "engine/spn/plan_loader.h"
 
+#include <limits>
 #include <set>
 
 #include "engine/core/file_io.h"
@@ -193,23 +194,19 @@ class Loader {
       auto type = parse_type_name(*type_text);
       if (!type) {
         sink_.error(type_node.where(), "unknown variable type '" + *type_text + "'",
-                    hint_for(*type_text, all_type_names()));
+                    did_you_mean(*type_text, all_type_names()));
         continue;
       }
       var.type = *type;
       if (scope_node.defined()) {
-        const std::string s = scalar_or_empty(scope_node);
-        if (s == "local")
-          var.scope = VariableScope::kLocal;
-        else if (s == "inherited")
-          var.scope = VariableScope::kInherited;
-        else if (s == "global")
-          var.scope = VariableScope::kGlobal;
-        else {
-          sink_.error(scope_node.where(), "unknown variable scope '" + s + "'",
-                      "scopes are local, inherited and global");
-          continue;
-        }
+        auto scope = read_choice<VariableScope>(scope_node, sink_,
+                                                "scope of variable '" + var.name + "'",
+                                                "variable scope",
+                                                {{"local", VariableScope::kLocal},
+                                                 {"inherited", VariableScope::kInherited},
+                                                 {"global", VariableScope::kGlobal}});
+        if (!scope) continue;
+        var.scope = *scope;
       }
       if (initial_node.defined()) {
         if (var.scope == VariableScope::kInherited) {
@@ -243,18 +240,13 @@ class Loader {
     globals.insert(pos, var);
   }
 
-  static std::string hint_for(const std::string& word, const std::vector<std::string>& candidates) {
-    const std::string m = closest_match(word, candidates);
-    return m.empty() ? "" : "did you mean '" + m + "'?";
-  }
-
   ClassId resolve_class(const YamlValue& node, EventDirection want) {
     auto name = node.as_string(sink_, "event class");
     if (!name) return -1;
     const ClassId id = catalogue_->find(*name);
     if (id < 0) {
       sink_.error(node.where(), "unknown event class '" + *name + "'",
-                  hint_for(*name, catalogue_->names(want)));
+                  did_you_mean(*name, catalogue_->names(want)));
       return -1;
     }
     if (catalogue_->at(id).direction != want) {
@@ -273,39 +265,26 @@ class Loader {
     MapReader m(v, sink_, "markup");
     if (!m.ok()) return std::nullopt;
     bool good = true;
-    YamlValue rp = m.get("relevant_proxy");
-    if (rp.defined()) {
-      const std::string s = scalar_or_empty(rp);
-      if (s == "none")
-        mk.relevant_proxy = ProxyDisplay::kNone;
-      else if (s == "relevant")
-        mk.relevant_proxy = ProxyDisplay::kRelevant;
-      else if (s == "all")
-        mk.relevant_proxy = ProxyDisplay::kAll;
-      else {
-        sink_.error(rp.where(), "markup relevant_proxy must be none, relevant or all");
-        good = false;
-      }
-    }
-    mk.priority = static_cast<int>(m.optional_int("priority", 0));
-    YamlValue tr = m.get("trigger");
-    if (tr.defined()) {
-      const std::string s = scalar_or_empty(tr);
-      if (s == "never")
-        mk.trigger = InitiativeTrigger::kNever;
-      else if (s == "timeout")
-        mk.trigger = InitiativeTrigger::kTimeout;
-      else if (s == "immediately")
-        mk.trigger = InitiativeTrigger::kImmediately;
-      else {
-        sink_.error(tr.where(), "markup trigger must be never, timeout or immediately");
-        good = false;
-      }
-    }
-    YamlValue to = m.get("timeout_s");
-    if (to.defined()) {
-      if (auto t = to.as_double(sink_, "markup timeout_s")) mk.timeout_s = *t;
-    }
+    const std::size_t errors_before = error_count();
+    mk.relevant_proxy = m.optional_choice<ProxyDisplay>("relevant_proxy", "proxy display",
+                                                        {{"none", ProxyDisplay::kNone},
+                                                         {"relevant", ProxyDisplay::kRelevant},
+                                                         {"all", ProxyDisplay::kAll}})
+                            .value_or(mk.relevant_proxy);
+    mk.priority = static_cast<int>(m.optional_int(
+        "priority",
+        Bounds::in(std::numeric_limits<int>::min(), std::numeric_limits<int>::max()), 0));
+    mk.trigger = m.optional_choice<InitiativeTrigger>(
+                      "trigger", "trigger",
+                      {{"never", InitiativeTrigger::kNever},
+                       {"timeout", InitiativeTrigger::kTimeout},
+                       {"immediately", InitiativeTrigger::kImmediately}})
+                     .value_or(mk.trigger);
+    // A timeout is a time of the run: at most 1e7 s, the longest run (engine/world/sim_limits.h).
+    mk.timeout_s = m.optional_double(
+        "timeout_s", Bounds::non_negative(1e7).hint_above("runs are at most 1e+07 s long"),
+        mk.timeout_s);
+    if (error_count() != errors_before) good = false;
     if (mk.trigger == InitiativeTrigger::kTimeout && !(mk.timeout_s > 0.0)) {
       sink_.error(v.where(), "markup trigger 'timeout' needs timeout_s > 0");
       good = false;
@@ -337,7 +316,7 @@ class Loader {
           std::vector<std::string> names;
           for (const FieldSpec& f : ec.fields) names.push_back(f.name);
           sink_.error(key.where(), ec.name + " has no field '" + fname + "'",
-                      hint_for(fname, names));
+                      did_you_mean(fname, names));
           continue;
         }
         FieldBinding b;
@@ -375,7 +354,7 @@ class Loader {
     if (idx < 0) {
       std::vector<std::string> names;
       for (const VariableSpec& var : plan.variables) names.push_back(var.name);
-      sink_.error(at, "unknown variable '" + name + "'", hint_for(name, names));
+      sink_.error(at, "unknown variable '" + name + "'", did_you_mean(name, names));
     }
     return idx;
   }
@@ -393,16 +372,11 @@ class Loader {
     if (!rel) return;
     sm.path = *rel;
     if (mode_node.defined()) {
-      const std::string s = scalar_or_empty(mode_node);
-      if (s == "dynamic")
-        sm.mode = SubMissionMode::kDynamic;
-      else if (s == "static")
-        sm.mode = SubMissionMode::kStatic;
-      else {
-        sink_.error(mode_node.where(),
-                    "sub-mission mode must be dynamic or static, got '" + s + "'");
-        return;
-      }
+      auto mode = read_choice<SubMissionMode>(
+          mode_node, sink_, "sub-mission mode", "mode",
+          {{"dynamic", SubMissionMode::kDynamic}, {"static", SubMissionMode::kStatic}});
+      if (!mode) return;
+      sm.mode = *mode;
     }
     const std::string resolved = resolve_relative(plan_node.path(), *rel);
     sm.plan = load_file(resolved, plan_node.where());
@@ -440,11 +414,7 @@ class Loader {
         auto id = s.as_string(sink_, "warning id");
         if (!id) continue;
         if (std::find(ids.begin(), ids.end(), *id) == ids.end()) {
-          const std::string close = hint_for(*id, ids);
-          sink_.error(s.where(), "unknown warning id '" + *id + "'",
-                      close.empty() ? "warning ids are unreachable, no_end_path and "
-                                      "no_battery_handling"
-                                    : close);
+          sink_.error(s.where(), "unknown warning id '" + *id + "'", did_you_mean(*id, ids));
           continue;
         }
         place.suppressed.push_back(*id);
@@ -459,7 +429,7 @@ class Loader {
     if (idx < 0) {
       std::vector<std::string> names;
       for (const PlaceSpec& p : plan.places) names.push_back(p.name);
-      sink_.error(at, "unknown place '" + name + "'", hint_for(name, names));
+      sink_.error(at, "unknown place '" + name + "'", did_you_mean(name, names));
     }
     return idx;
   }
@@ -488,7 +458,7 @@ class Loader {
         const FieldSpec* fs = ec.field(fname);
         if (!fs) {
           sink_.error(key.where(), ec.name + " has no field '" + fname + "'",
-                      hint_for(fname, field_names));
+                      did_you_mean(fname, field_names));
           continue;
         }
         std::string vname = scalar_or_empty(value);
@@ -511,7 +481,7 @@ class Loader {
         const FieldSpec* fs = ec.field(fname);
         if (!fs) {
           sink_.error(key.where(), ec.name + " has no field '" + fname + "'",
-                      hint_for(fname, field_names));
+                      did_you_mean(fname, field_names));
           continue;
         }
         if (fs->type != ValueType::kBool && fs->type != ValueType::kInt &&
@@ -597,7 +567,7 @@ class Loader {
     for (std::size_t i = 0; i < plan.tasks.size(); ++i) {
       if (plan.tasks[i] == name) return static_cast<int>(i);
     }
-    sink_.error(at, "unknown task '" + name + "'", hint_for(name, plan.tasks));
+    sink_.error(at, "unknown task '" + name + "'", did_you_mean(name, plan.tasks));
     return -1;
   }
 

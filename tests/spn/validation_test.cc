@@ -87,7 +87,8 @@ TEST(Validation, UnknownVariable) {
   EXPECT_EQ(messages("novar.yaml", with_line(5,
                                              "  - {name: start, start: true, outputs: [{event: "
                                              "AllocationRequest, fields: {locations: $locs}}]}")),
-            "builtin:test/novar.yaml:5:89: error: unknown variable 'locs'\n");
+            "builtin:test/novar.yaml:5:89: error: unknown variable 'locs'\n"
+            "  hint: there are none\n");
 }
 
 TEST(Validation, NoStartPlace) {
@@ -260,8 +261,9 @@ TEST(Validation, VariableDeclarations) {
             "builtin:test/vartype.yaml:3:23: error: unknown variable type 'pointz'\n"
             "  hint: did you mean 'point'?\n");
   EXPECT_EQ(messages("varscope.yaml", with_line(3, "variables: {a: {type: point, scope: world}}")),
-            "builtin:test/varscope.yaml:3:37: error: unknown variable scope 'world'\n"
-            "  hint: scopes are local, inherited and global\n");
+            "builtin:test/varscope.yaml:3:37: error: scope of variable 'a': unknown variable "
+            "scope 'world'\n"
+            "  hint: one of: local, inherited, global\n");
   EXPECT_EQ(
       messages("varproxies.yaml", with_line(3, "variables: {a: {type: proxies, initial: [b0]}}")),
       "builtin:test/varproxies.yaml:3:41: error: initial value of variable 'a' has type "
@@ -283,8 +285,8 @@ TEST(Validation, GlobalVariableWithTwoTypes) {
 TEST(Validation, BadMarkup) {
   EXPECT_EQ(messages("markup.yaml",
                      with_line(9, "    inputs: [{event: CheckReturn, markup: {trigger: later}}]")),
-            "builtin:test/markup.yaml:9:53: error: markup trigger must be never, timeout or "
-            "immediately\n");
+            "builtin:test/markup.yaml:9:53: error: markup.trigger: unknown trigger 'later'\n"
+            "  hint: did you mean 'never'?\n");
   EXPECT_EQ(
       messages("markup2.yaml",
                with_line(9, "    inputs: [{event: CheckReturn, markup: {trigger: timeout}}]")),
@@ -324,7 +326,7 @@ TEST(Validation, WarningBatteryCriticalHandling) {
   EXPECT_EQ(messages("warn_bad_id.yaml",
                      with_line(5, "  - {name: start, start: true, suppress: [battery]}")),
             "builtin:test/warn_bad_id.yaml:5:43: error: unknown warning id 'battery'\n"
-            "  hint: warning ids are unreachable, no_end_path and no_battery_handling\n");
+            "  hint: one of: unreachable, no_end_path, no_battery_handling\n");
 }
 
 TEST(Validation, RepositoryPlansAreClean) {
