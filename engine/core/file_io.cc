@@ -31,7 +31,9 @@ void register_builtin_file(std::string relative_path, std::string_view bytes) {
   builtin_files()[std::string(kBuiltinPrefix) + normalise(relative_path)] = bytes;
 }
 
-void set_builtin_files_only(bool on) { g_builtin_only = on; }
+void set_builtin_files_only(bool on) {
+  g_builtin_only = on;
+}
 
 std::optional<std::string> read_file(const std::string& path) {
   if (is_builtin(path)) {

@@ -196,11 +196,11 @@ void read_allocation(const LayeredValue& v, DiagnosticSink& sink, MissionSpec& m
   if (!v.defined()) return;
   LayeredMap m(v, sink, "mission.allocation");
   if (!m.ok()) return;
-  ms.allocation_bid = m.choice<planning::AuctionBid>(
-                           "bid", "bid",
-                           {{"cost_increase", planning::AuctionBid::kCostIncrease},
-                            {"total_cost", planning::AuctionBid::kTotalCost}})
-                          .value_or(ms.allocation_bid);
+  ms.allocation_bid =
+      m.choice<planning::AuctionBid>("bid", "bid",
+                                     {{"cost_increase", planning::AuctionBid::kCostIncrease},
+                                      {"total_cost", planning::AuctionBid::kTotalCost}})
+          .value_or(ms.allocation_bid);
   ms.allocation_order =
       m.choice<planning::AuctionOrder>("order", "order",
                                        {{"input", planning::AuctionOrder::kInputOrder},
@@ -276,11 +276,11 @@ void read_incidents(const LayeredValue& v, const world::ScenarioSpec& s, Diagnos
     if (dm.ok()) {
       DangerousAreaSpec da;
       auto area = dm.required_string("area");
-      da.boats_inside = dm.int_value(
-          "boats_inside",
-          Bounds::at_least(2, world::kMaxCount)
-              .hint_below("one boat alone inside needs no interrupt (thesis 5.4.2)"),
-          da.boats_inside);
+      da.boats_inside =
+          dm.int_value("boats_inside",
+                       Bounds::at_least(2, world::kMaxCount)
+                           .hint_below("one boat alone inside needs no interrupt (thesis 5.4.2)"),
+                       da.boats_inside);
       if (area) {
         da.area = *area;
         std::vector<std::string> known;
@@ -350,12 +350,13 @@ MissionSpec read_mission(const LayeredValue& v, world::ScenarioSpec& s, Diagnost
       }
     }
   }
-  ms.execution = m.choice<ExecutionModel>("execution", "execution model",
-                                          {{"interrupt", ExecutionModel::kInterrupt},
-                                           {"standard", ExecutionModel::kStandard},
-                                           {"interrupt_reassign", ExecutionModel::kInterruptReassign},
-                                           {"standard_reassign", ExecutionModel::kStandardReassign}})
-                     .value_or(ms.execution);
+  ms.execution =
+      m.choice<ExecutionModel>("execution", "execution model",
+                               {{"interrupt", ExecutionModel::kInterrupt},
+                                {"standard", ExecutionModel::kStandard},
+                                {"interrupt_reassign", ExecutionModel::kInterruptReassign},
+                                {"standard_reassign", ExecutionModel::kStandardReassign}})
+          .value_or(ms.execution);
   const std::string base = ms.plan_path.empty() ? s.source_path : ms.plan_path;
   if (is_standard(ms.execution) && !ms.plan_path.empty()) {
     ms.assemble_plan_path = plan_path(m, "assemble_plan", "assemble.yaml", base);

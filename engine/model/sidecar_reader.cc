@@ -100,11 +100,12 @@ void read_fan(const YamlValue& v, const std::string& what, Fan& f, DiagnosticSin
 void read_actuators(const YamlValue& v, Actuators& a, DiagnosticSink& sink) {
   MapReader r(v, sink, "actuators");
   a.layout = r.optional_choice<ActuatorLayout>("layout", "layout",
-                                                {{"vectored", ActuatorLayout::kVectored},
-                                                 {"differential", ActuatorLayout::kDifferential}})
+                                               {{"vectored", ActuatorLayout::kVectored},
+                                                {"differential", ActuatorLayout::kDifferential}})
                  .value_or(a.layout);
   double max_angle_deg = a.max_vector_angle_rad * 180.0 / std::numbers::pi;
-  read_number(r, "max_vector_angle_deg", max_angle_deg, Bounds{0.0, 90.0, false, true, false, {}, {}});
+  read_number(r, "max_vector_angle_deg", max_angle_deg,
+              Bounds{0.0, 90.0, false, true, false, {}, {}});
   a.max_vector_angle_rad = max_angle_deg * std::numbers::pi / 180.0;
   read_number(r, "vector_rate_radps", a.vector_rate_radps, kPositive);
   const YamlValue fans = r.get("fans");
@@ -161,9 +162,9 @@ void reject_keys(MapReader& r, const std::vector<std::string>& keys, const std::
 
 void read_battery(const YamlValue& v, BatteryParams& b, DiagnosticSink& sink) {
   MapReader r(v, sink, "battery");
-  b.kind = r.optional_choice<BatteryModelKind>("model", "battery model",
-                                               {{"distance", BatteryModelKind::kDistance},
-                                                {"energy", BatteryModelKind::kEnergy}})
+  b.kind = r.optional_choice<BatteryModelKind>(
+                "model", "battery model",
+                {{"distance", BatteryModelKind::kDistance}, {"energy", BatteryModelKind::kEnergy}})
                .value_or(b.kind);
   if (b.kind == BatteryModelKind::kDistance) {
     read_number(r, "capacity_units", b.capacity, kPositive);

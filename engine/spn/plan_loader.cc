@@ -199,12 +199,11 @@ class Loader {
       }
       var.type = *type;
       if (scope_node.defined()) {
-        auto scope = read_choice<VariableScope>(scope_node, sink_,
-                                                "scope of variable '" + var.name + "'",
-                                                "variable scope",
-                                                {{"local", VariableScope::kLocal},
-                                                 {"inherited", VariableScope::kInherited},
-                                                 {"global", VariableScope::kGlobal}});
+        auto scope = read_choice<VariableScope>(
+            scope_node, sink_, "scope of variable '" + var.name + "'", "variable scope",
+            {{"local", VariableScope::kLocal},
+             {"inherited", VariableScope::kInherited},
+             {"global", VariableScope::kGlobal}});
         if (!scope) continue;
         var.scope = *scope;
       }
@@ -272,14 +271,14 @@ class Loader {
                                                          {"all", ProxyDisplay::kAll}})
                             .value_or(mk.relevant_proxy);
     mk.priority = static_cast<int>(m.optional_int(
-        "priority",
-        Bounds::in(std::numeric_limits<int>::min(), std::numeric_limits<int>::max()), 0));
-    mk.trigger = m.optional_choice<InitiativeTrigger>(
-                      "trigger", "trigger",
-                      {{"never", InitiativeTrigger::kNever},
-                       {"timeout", InitiativeTrigger::kTimeout},
-                       {"immediately", InitiativeTrigger::kImmediately}})
-                     .value_or(mk.trigger);
+        "priority", Bounds::in(std::numeric_limits<int>::min(), std::numeric_limits<int>::max()),
+        0));
+    mk.trigger =
+        m.optional_choice<InitiativeTrigger>("trigger", "trigger",
+                                             {{"never", InitiativeTrigger::kNever},
+                                              {"timeout", InitiativeTrigger::kTimeout},
+                                              {"immediately", InitiativeTrigger::kImmediately}})
+            .value_or(mk.trigger);
     // A timeout is a time of the run: at most 1e7 s, the longest run (engine/world/sim_limits.h).
     mk.timeout_s = m.optional_double(
         "timeout_s", Bounds::non_negative(1e7).hint_above("runs are at most 1e+07 s long"),

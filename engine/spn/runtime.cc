@@ -24,7 +24,6 @@ class BusyGuard {
 
 }  // namespace
 
-
 const char* to_string(InstanceStatus s) {
   switch (s) {
     case InstanceStatus::kRunning:

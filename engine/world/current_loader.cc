@@ -95,11 +95,9 @@ CurrentSpec read_current(const LayeredValue& value, DiagnosticSink& sink) {
   if (!m.ok()) return spec;
   std::optional<std::string> type;
   if (m.required("type").defined()) {
-    type = m.choice<std::string>("type", "current type",
-                                 {{"uniform", "uniform"},
-                                  {"river", "river"},
-                                  {"vortex", "vortex"},
-                                  {"grid", "grid"}});
+    type = m.choice<std::string>(
+        "type", "current type",
+        {{"uniform", "uniform"}, {"river", "river"}, {"vortex", "vortex"}, {"grid", "grid"}});
   }
   if (type == "uniform") {
     spec.field = read_uniform(m);

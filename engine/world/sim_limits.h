@@ -40,7 +40,9 @@ inline Bounds rate_bounds() {
       .hint_below("rates are at least 0.001 Hz (one sample per 1000 s)")
       .hint_above("rates are at most 100 kHz");
 }
-inline Bounds count_bounds(long long min) { return Bounds::in(min, kMaxCount); }
+inline Bounds count_bounds(long long min) {
+  return Bounds::in(min, kMaxCount);
+}
 
 // The message for a --duration override outside (0, kMaxDuration_s], or "" when it is fine.
 inline std::string duration_override_problem(double duration_s) {

@@ -52,8 +52,8 @@ class CliErrors : public ::testing::Test {
            "world: {water: [[0, 0], [100, 0], [100, 100], [0, 100]]}\n"
            "boats:\n"
            "  - {name: a, model: " +
-           std::string(FLOTILLA_SOURCE_DIR) + "/models/airboat/airboat.urdf, position: [50, 50]}\n" +
-           extra;
+           std::string(FLOTILLA_SOURCE_DIR) +
+           "/models/airboat/airboat.urdf, position: [50, 50]}\n" + extra;
   }
 
   fs::path dir_;
@@ -129,8 +129,9 @@ TEST_F(CliErrors, ScenarioDurationAboveTheLimitIsALocatedError) {
   write("s.yaml", scenario("sim: {duration_s: 1e300}\n"));
   const Result r = cli("run -q '" + path("s.yaml") + "'");
   EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.err.find(path("s.yaml") + ":5:19: error: sim.duration_s must be <= 1e+07, got 1e+300"),
-            std::string::npos)
+  EXPECT_NE(
+      r.err.find(path("s.yaml") + ":5:19: error: sim.duration_s must be <= 1e+07, got 1e+300"),
+      std::string::npos)
       << r.err;
 }
 
@@ -147,9 +148,9 @@ TEST_F(CliErrors, CommandAtAHugeTimeIsALocatedError) {
   write("s.yaml", scenario("commands:\n  - {boat: a, time_s: 1e300, stop: true}\n"));
   const Result r = cli("run -q '" + path("s.yaml") + "'");
   EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.err.find(path("s.yaml") +
-                       ":6:23: error: commands[0].time_s must be <= 1e+07, got 1e+300"),
-            std::string::npos)
+  EXPECT_NE(
+      r.err.find(path("s.yaml") + ":6:23: error: commands[0].time_s must be <= 1e+07, got 1e+300"),
+      std::string::npos)
       << r.err;
 }
 
@@ -157,14 +158,15 @@ TEST_F(CliErrors, DiagonalCurrentGridIsALocatedErrorNotABadAlloc) {
   std::string csv = "x_m,y_m,u_mps,v_mps\n";
   for (int i = 0; i < 50000; ++i) csv += std::to_string(i) + "," + std::to_string(i) + ",0,0\n";
   write("diag.csv", csv);
-  write("s.yaml", "format: flotilla-scenario/1\n"
-                  "world:\n"
-                  "  water: [[0, 0], [100, 0], [100, 100], [0, 100]]\n"
-                  "  current: {type: grid, file: diag.csv}\n"
-                  "boats:\n"
-                  "  - {name: a, model: " +
-                      std::string(FLOTILLA_SOURCE_DIR) +
-                      "/models/airboat/airboat.urdf, position: [50, 50]}\n");
+  write("s.yaml",
+        "format: flotilla-scenario/1\n"
+        "world:\n"
+        "  water: [[0, 0], [100, 0], [100, 100], [0, 100]]\n"
+        "  current: {type: grid, file: diag.csv}\n"
+        "boats:\n"
+        "  - {name: a, model: " +
+            std::string(FLOTILLA_SOURCE_DIR) +
+            "/models/airboat/airboat.urdf, position: [50, 50]}\n");
   const Result r = cli("run -q '" + path("s.yaml") + "'");
   EXPECT_EQ(r.code, 2) << r.err;
   EXPECT_NE(r.err.find(path("diag.csv") +

@@ -143,17 +143,17 @@ TEST_F(MissionLoaderError, PlanErrorsArePlanFileErrors) {
 
 TEST_F(MissionLoaderError, AlarmCountMustBeAWholeNumber) {
   const std::string e = errors(plan() + "  incidents:\n    general_alarm: {count: 2.5}\n");
-  EXPECT_NE(e.find(at(13, 28) +
-                   "mission.incidents.general_alarm.count must be an integer, got '2.5'"),
-            std::string::npos)
+  EXPECT_NE(
+      e.find(at(13, 28) + "mission.incidents.general_alarm.count must be an integer, got '2.5'"),
+      std::string::npos)
       << e;
 }
 
 TEST_F(MissionLoaderError, AlarmCountHasAnUpperBound) {
   const std::string e = errors(plan() + "  incidents:\n    general_alarm: {count: 1e300}\n");
-  EXPECT_NE(e.find(at(13, 28) +
-                   "mission.incidents.general_alarm.count must be an integer, got '1e300'"),
-            std::string::npos)
+  EXPECT_NE(
+      e.find(at(13, 28) + "mission.incidents.general_alarm.count must be an integer, got '1e300'"),
+      std::string::npos)
       << e;
   const std::string big = errors(plan() + "  incidents:\n    general_alarm: {count: 20000}\n");
   EXPECT_NE(big.find(at(13, 28) +
@@ -173,9 +173,9 @@ TEST_F(MissionLoaderError, BoatsInsideMustBeAWholeNumber) {
 }
 
 TEST_F(MissionLoaderError, ClickWeightsAreBoundedIntegers) {
-  const std::string e =
-      errors(plan() + "  operator: {clicks_per_point: 1.5, clicks_per_boat: -1, "
-                      "clicks_per_button: 1e12}\n");
+  const std::string e = errors(plan() +
+                               "  operator: {clicks_per_point: 1.5, clicks_per_boat: -1, "
+                               "clicks_per_button: 1e12}\n");
   EXPECT_NE(e.find(at(12, 32) + "mission.operator.clicks_per_point must be an integer, got '1.5'"),
             std::string::npos)
       << e;
