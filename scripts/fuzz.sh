@@ -2,7 +2,7 @@
 # Builds the libFuzzer targets (the `fuzz` preset: clang, FLOTILLA_FUZZ=ON) and runs each of the
 # four for $1 seconds (default 60; CI gives 45, so about 3 minutes in all), seeded with the plans of
 # plans/ (the PNML importer with ../shared/data/pnml models when present, the scenario loader with
-# worlds/ and tests/mission/data/, the trace reader with tests/render/data/small.trace). Exits
+# worlds/ (scenarios and the grid CSV) and tests/mission/data/, the trace reader with tests/render/data/small.trace). Exits
 # non-zero when a fuzzer finds a crash (the input is kept under <build>/artifacts/).
 # FLOTILLA_FUZZ_BUILD_DIR picks another build folder; FLOTILLA_FUZZERS (space-separated) runs only
 # some of them.
@@ -27,8 +27,8 @@ for fuzzer in "${fuzzers[@]}"; do
   mkdir -p "$corpus"
   max_len=8192
   if [[ "$fuzzer" == scenario_loader_fuzzer ]]; then
-    max_len=16384
-    for f in worlds/*.yaml tests/mission/data/*.yaml; do
+    max_len=20000
+    for f in worlds/*.yaml worlds/*.csv tests/mission/data/*.yaml; do
       cp "$f" "$corpus/$(basename "$(dirname "$f")")-$(basename "$f")"
     done
   elif [[ "$fuzzer" == trace_reader_fuzzer ]]; then

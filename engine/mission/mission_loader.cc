@@ -147,7 +147,7 @@ void read_locations(const LayeredValue& v, world::ScenarioSpec& s, DiagnosticSin
   }
   LayeredMap rm(v, sink, "mission.locations");
   if (!rm.ok()) return;
-  auto count = rm.integer("random", world::count_bounds(1), true);
+  auto count = rm.required_integer("random", world::count_bounds(1));
   const double spacing = world::read_bounded(rm, "min_spacing_m", Bound::kPositive, 10.0);
   const std::string region_name = rm.optional_string("area", "");
   rm.finish();

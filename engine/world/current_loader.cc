@@ -74,7 +74,7 @@ std::optional<TimeVariation> read_variation(const LayeredValue& value, Diagnosti
   if (!m.ok()) return std::nullopt;
   TimeVariation t;
   t.amplitude = read_bounded(m, "amplitude", Bound::kNonNegative, true).value_or(0.0);
-  t.period_s = m.number("period_s", period_bounds(), true).value_or(t.period_s);
+  t.period_s = m.required_number("period_s", period_bounds()).value_or(t.period_s);
   auto deg = m.optional_double("phase_deg");
   auto rad = m.optional_double("phase_rad");
   if (deg && rad) {

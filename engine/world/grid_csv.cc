@@ -59,6 +59,12 @@ std::vector<double> distinct(std::vector<double> v) {
 std::optional<double> axis_spacing(const std::vector<double>& values, const std::vector<Row>& rows,
                                    bool is_x, const std::string& path, DiagnosticSink& sink) {
   const double step = (values.back() - values.front()) / static_cast<double>(values.size() - 1);
+  if (!std::isfinite(step)) {  // e.g. -1e308 and 1e308: the span overflows
+    sink.error({path, rows.front().line, 1},
+               std::string(is_x ? "x_m" : "y_m") + " spans " + format_number(values.front()) +
+                   " to " + format_number(values.back()) + " m, too far for a grid");
+    return std::nullopt;
+  }
   for (std::size_t i = 0; i < values.size(); ++i) {
     const double expected = values.front() + static_cast<double>(i) * step;
     if (std::abs(values[i] - expected) > kTolerance_m * std::max(1.0, std::abs(expected))) {

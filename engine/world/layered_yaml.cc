@@ -118,26 +118,37 @@ bool LayeredMap::optional_bool(const std::string& key, bool fallback) {
   return v.top().as_bool(sink_, child(key)).value_or(fallback);
 }
 
-std::optional<double> LayeredMap::number(const std::string& key, const Bounds& bounds,
-                                         bool required_key) {
-  LayeredValue v = required_key ? required(key) : get(key);
+std::optional<double> LayeredMap::number(const std::string& key, const Bounds& bounds) {
+  LayeredValue v = get(key);
+  if (!v.defined()) return std::nullopt;
+  return v.top().as_double(sink_, child(key), bounds);
+}
+
+std::optional<double> LayeredMap::required_number(const std::string& key, const Bounds& bounds) {
+  LayeredValue v = required(key);
   if (!v.defined()) return std::nullopt;
   return v.top().as_double(sink_, child(key), bounds);
 }
 
 double LayeredMap::number(const std::string& key, const Bounds& bounds, double fallback) {
-  return number(key, bounds, false).value_or(fallback);
+  return number(key, bounds).value_or(fallback);
 }
 
-std::optional<long long> LayeredMap::integer(const std::string& key, const Bounds& bounds,
-                                             bool required_key) {
-  LayeredValue v = required_key ? required(key) : get(key);
+std::optional<long long> LayeredMap::integer(const std::string& key, const Bounds& bounds) {
+  LayeredValue v = get(key);
+  if (!v.defined()) return std::nullopt;
+  return v.top().as_int(sink_, child(key), bounds);
+}
+
+std::optional<long long> LayeredMap::required_integer(const std::string& key,
+                                                      const Bounds& bounds) {
+  LayeredValue v = required(key);
   if (!v.defined()) return std::nullopt;
   return v.top().as_int(sink_, child(key), bounds);
 }
 
 long long LayeredMap::integer(const std::string& key, const Bounds& bounds, long long fallback) {
-  return integer(key, bounds, false).value_or(fallback);
+  return integer(key, bounds).value_or(fallback);
 }
 
 void LayeredMap::allow(const std::vector<std::string>& keys) {

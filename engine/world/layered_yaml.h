@@ -50,12 +50,13 @@ class LayeredMap {
   std::optional<std::string> required_string(const std::string& key);
   std::string optional_string(const std::string& key, const std::string& fallback);
   bool optional_bool(const std::string& key, bool fallback);
-  // Bounded numbers and integers: the value when present and within `bounds`; an error at the
-  // value otherwise (and, when `required`, "missing the key" when absent).
-  std::optional<double> number(const std::string& key, const Bounds& bounds, bool required = false);
+  // Bounded numbers and integers: the value when present and within `bounds`, else nullopt (or
+  // `fallback`) after an error at the value; the required_ forms also report a missing key.
+  std::optional<double> number(const std::string& key, const Bounds& bounds);
+  std::optional<double> required_number(const std::string& key, const Bounds& bounds);
   double number(const std::string& key, const Bounds& bounds, double fallback);
-  std::optional<long long> integer(const std::string& key, const Bounds& bounds,
-                                   bool required = false);
+  std::optional<long long> integer(const std::string& key, const Bounds& bounds);
+  std::optional<long long> required_integer(const std::string& key, const Bounds& bounds);
   long long integer(const std::string& key, const Bounds& bounds, long long fallback);
   // An integer setting that must fit `int`, e.g. a count (bounds within int's range).
   int int_value(const std::string& key, const Bounds& bounds, int fallback) {

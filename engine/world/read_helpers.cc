@@ -78,7 +78,7 @@ Bounds bounds_of(Bound bound) {
 
 std::optional<double> read_bounded(LayeredMap& m, const std::string& key, Bound bound,
                                    bool required) {
-  return m.number(key, bounds_of(bound), required);
+  return required ? m.required_number(key, bounds_of(bound)) : m.number(key, bounds_of(bound));
 }
 
 double read_bounded(LayeredMap& m, const std::string& key, Bound bound, double fallback) {

@@ -1,6 +1,7 @@
 // libFuzzer target for the scenario loader (engine/world): any input gives diagnostics or a
 // scenario, never a crash, a hang or an exception other than LoadError. The repository's worlds,
-// models and grid files are builtin: files, and real files are out of reach.
+// models and grid files are builtin: files, and real files are out of reach. The same input is also
+// parsed as a gridded current CSV (the one file format of a scenario that is not YAML).
 #include <cstddef>
 #include <cstdint>
 #include <deque>
@@ -8,6 +9,7 @@
 #include <string>
 
 #include "engine/core/file_io.h"
+#include "engine/world/grid_csv.h"
 #include "engine/world/scenario_loader.h"
 
 namespace {
@@ -46,5 +48,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   } catch (const flotilla::LoadError& e) {
     for (const flotilla::Diagnostic& d : e.diagnostics()) (void)d.format();
   }
+  flotilla::DiagnosticSink sink;
+  (void)flotilla::world::parse_grid_csv(text, "fuzz.csv", sink);
   return 0;
 }

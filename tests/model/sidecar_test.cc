@@ -138,6 +138,15 @@ TEST(Sidecar, UnknownLayout) {
             "  hint: did you mean 'differential'?");
 }
 
+TEST(Sidecar, TimesHaveTheLongestRunAsUpperBound) {
+  EXPECT_EQ(errors("battery:\n  interval_s: 1e300\n"),
+            "models/boat/boat.yaml:2:15: error: battery.interval_s must be <= 1e+07, got 1e+300\n"
+            "  hint: runs are at most 1e+07 s long");
+  EXPECT_EQ(errors("battery:\n  model: fusion\n"),
+            "models/boat/boat.yaml:2:10: error: battery.model: unknown battery model 'fusion'\n"
+            "  hint: one of: distance, energy");
+}
+
 TEST(Sidecar, BatteryKeysOfTheOtherModel) {
   EXPECT_EQ(
       errors("battery:\n  model: energy\n  units_per_m: 0.1\n"),

@@ -62,6 +62,12 @@ TEST(GridCsvError, RowsOnADiagonalAreTooLargeAGridNotABadAlloc) {
             "  hint: its 50000 rows must give one sample for every (x_m, y_m) of a regular grid");
 }
 
+TEST(GridCsvError, ASpanThatOverflowsIsAnErrorNotAnOutOfRangeIndex) {
+  EXPECT_EQ(csv_errors("x_m,y_m,u_mps,v_mps\n-1e308,0,0,0\n1e308,0,0,0\n-1e308,1,0,0\n"
+                       "1e308,1,0,0\n"),
+            "g.csv:2:1: error: x_m spans -1e+308 to 1e+308 m, too far for a grid");
+}
+
 TEST(GridCsvError, NonFiniteNumber) {
   EXPECT_EQ(csv_errors("x_m,y_m,u_mps,v_mps\n0,0,nan,0\n"),
             "g.csv:2:5: error: u_mps must be a finite number, got 'nan'");
