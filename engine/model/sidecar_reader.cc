@@ -19,6 +19,8 @@ const Bounds kFraction = Bounds::in(0.0, 1.0);
 const Bounds kPositiveFraction{0.0, 1.0, true, false, true, {}, {}};
 // Times (motor lag, battery update interval): > 0 and at most 10^7 s, the longest run.
 const Bounds kTime = Bounds::positive(1e7).hint_above("runs are at most 1e+07 s long");
+// Rates of the actuators (fan rev/s, vectoring rad/s): > 0 and at most 10^4, far above any fan.
+const Bounds kRate = Bounds::positive(1e4).hint_above("a sanity bound: no fan turns that fast");
 
 // Capacity of the energy model when capacity_wh is left out: a 4S 16 Ah pack.
 constexpr double kDefaultEnergyCapacityWh = 237.0;
@@ -78,7 +80,7 @@ void read_fan(const YamlValue& v, const std::string& what, Fan& f, DiagnosticSin
   read_number(r, "diameter_m", f.diameter_m, kPositive);
   read_number(r, "thrust_coeff", f.thrust_coeff, kNonNegative);
   read_number(r, "power_coeff", f.power_coeff, kNonNegative);
-  read_number(r, "max_speed_rps", f.max_speed_rps, kPositive);
+  read_number(r, "max_speed_rps", f.max_speed_rps, kRate);
   read_number(r, "motor_tau_s", f.motor_tau_s, kTime);
   read_number(r, "advance_ratio_zero", f.advance_ratio_zero, kPositive);
   read_number(r, "air_density_kgpm3", f.air_density_kgpm3, kPositive);
@@ -107,7 +109,7 @@ void read_actuators(const YamlValue& v, Actuators& a, DiagnosticSink& sink) {
   read_number(r, "max_vector_angle_deg", max_angle_deg,
               Bounds{0.0, 90.0, false, true, false, {}, {}});
   a.max_vector_angle_rad = max_angle_deg * std::numbers::pi / 180.0;
-  read_number(r, "vector_rate_radps", a.vector_rate_radps, kPositive);
+  read_number(r, "vector_rate_radps", a.vector_rate_radps, kRate);
   const YamlValue fans = r.get("fans");
   r.finish();
 

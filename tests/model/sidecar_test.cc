@@ -138,10 +138,14 @@ TEST(Sidecar, UnknownLayout) {
             "  hint: did you mean 'differential'?");
 }
 
-TEST(Sidecar, TimesHaveTheLongestRunAsUpperBound) {
+TEST(Sidecar, TimesRatesAndChoicesAreChecked) {
   EXPECT_EQ(errors("battery:\n  interval_s: 1e300\n"),
             "models/boat/boat.yaml:2:15: error: battery.interval_s must be <= 1e+07, got 1e+300\n"
             "  hint: runs are at most 1e+07 s long");
+  EXPECT_EQ(errors("actuators:\n  vector_rate_radps: 1e300\n"),
+            "models/boat/boat.yaml:2:22: error: actuators.vector_rate_radps must be <= 10000, got "
+            "1e+300\n"
+            "  hint: a sanity bound: no fan turns that fast");
   EXPECT_EQ(errors("battery:\n  model: fusion\n"),
             "models/boat/boat.yaml:2:10: error: battery.model: unknown battery model 'fusion'\n"
             "  hint: one of: distance, energy");
