@@ -1,6 +1,7 @@
 // `flotilla render`: frames of a run as an MP4 (H.264) or, with --at, one PNG. From a scenario
 // (simulated and rendered in one go) or from a recorded trace (--trace, played back without
 // simulating). Ctrl-C finalises the video so far. Rendering options: docs/rendering.md.
+#include "apps/flotilla/cli_options.h"
 #include "apps/flotilla/command_registry.h"
 #include "apps/flotilla/progress_bar.h"
 #include "apps/flotilla/run_scenario.h"
@@ -70,8 +71,8 @@ const CommandRegistration kRegistration(15, [](CLI::App& app) {
   sub->add_option("--camera", c->job.camera, "top (default), chase:BOAT or free");
   sub->add_option("--quality", c->job.quality, "draft, normal (default) or high");
   sub->add_option("--backend", c->job.backend, "OpenGL context: osmesa (default) or egl");
-  sub->add_option("--seed", c->seed, "Master seed (simulating only)");
-  sub->add_option("--duration", c->duration_s, "Simulated seconds (simulating only)");
+  add_seed_option(*sub, c->seed, "Master seed (simulating only)");
+  add_duration_option(*sub, c->duration_s, "Simulated seconds (simulating only)");
   sub->add_option("--fidelity", c->fidelity, "full or planar (simulating only)")
       ->check(CLI::IsMember({"full", "planar"}));
   sub->add_flag("-q,--quiet", c->quiet, "No progress bar");

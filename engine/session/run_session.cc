@@ -32,11 +32,12 @@ nlohmann::ordered_json summary_json(const mission::ScenarioRun& run, double wall
 
 RunSession::RunSession(RunSettings settings) : settings_(std::move(settings)) {
   const mission::RunOverrides& o = settings_.overrides;
-  if (o.duration_s && !(*o.duration_s > 0.0)) throw SetupError("--duration must be positive");
   try {
     run_ = std::make_unique<mission::ScenarioRun>(settings_.scenario, o);
   } catch (const LoadError& e) {
     throw SetupError("cannot load scenario '" + settings_.scenario + "'", {e.what()});
+  } catch (const std::invalid_argument& e) {  // an override out of its bounds
+    throw SetupError(e.what());
   }
   sim::Simulation& sim = run_->simulation();
   try {

@@ -134,9 +134,21 @@ TEST(Sidecar, DifferentialFansAreNamedLeftAndRight) {
 
 TEST(Sidecar, UnknownLayout) {
   EXPECT_EQ(errors("actuators:\n  layout: diferential\n"),
-            "models/boat/boat.yaml:2:11: error: actuators.layout must be one of vectored, "
-            "differential, got 'diferential'\n"
+            "models/boat/boat.yaml:2:11: error: actuators.layout: unknown layout 'diferential'\n"
             "  hint: did you mean 'differential'?");
+}
+
+TEST(Sidecar, TimesRatesAndChoicesAreChecked) {
+  EXPECT_EQ(errors("battery:\n  interval_s: 1e300\n"),
+            "models/boat/boat.yaml:2:15: error: battery.interval_s must be <= 1e+07, got 1e+300\n"
+            "  hint: runs are at most 1e+07 s long");
+  EXPECT_EQ(errors("actuators:\n  vector_rate_radps: 1e300\n"),
+            "models/boat/boat.yaml:2:22: error: actuators.vector_rate_radps must be <= 10000, got "
+            "1e+300\n"
+            "  hint: a sanity bound: no fan turns that fast");
+  EXPECT_EQ(errors("battery:\n  model: fusion\n"),
+            "models/boat/boat.yaml:2:10: error: battery.model: unknown battery model 'fusion'\n"
+            "  hint: one of: distance, energy");
 }
 
 TEST(Sidecar, BatteryKeysOfTheOtherModel) {

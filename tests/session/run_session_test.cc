@@ -394,7 +394,16 @@ TEST(RunSessionSetup, NonPositiveDuration) {
   RunSettings s = planar_lake(0.0);
   Messages messages;
   EXPECT_EQ(run_session(s, messages.control()).exit_status, 2);
-  EXPECT_EQ(messages.lines, (std::vector<std::string>{"E: --duration must be positive"}));
+  EXPECT_EQ(messages.lines, (std::vector<std::string>{"E: --duration must be positive, got 0"}));
+}
+
+TEST(RunSessionSetup, DurationAboveTheLimit) {
+  RunSettings s = planar_lake(1e300);
+  Messages messages;
+  EXPECT_EQ(run_session(s, messages.control()).exit_status, 2);
+  EXPECT_EQ(messages.lines, (std::vector<std::string>{
+                                "E: --duration must be at most 1e+07 s (about 115 days), got "
+                                "1e+300"}));
 }
 
 TEST(RunSessionSetup, UnwritableOutputs) {
