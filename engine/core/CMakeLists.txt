@@ -1,4 +1,4 @@
 # engine/core: errors with source locations, strict YAML reading, RNG streams, files, geometry.
 flotilla_library(core
-  SOURCES diagnostics.cc rng.cc file_io.cc yaml_reader.cc geometry.cc
+  SOURCES diagnostics.cc rng.cc file_io.cc yaml_reader.cc geometry.cc state_hasher.cc
   PUBLIC_DEPS Eigen3::Eigen yaml-cpp)

@@ -74,6 +74,14 @@ spn::InstanceId MissionRun::main_mission() const {
   return runs_.front()->mission;
 }
 
+void MissionRun::append_state(StateHasher& out) const {
+  out.add_word(runs_.size());
+  for (const auto& run : runs_) {
+    out.add_word(run->mission);
+    run->runtime->append_state(out);
+  }
+}
+
 int MissionRun::make_run(const std::string& label, std::shared_ptr<const spn::PlanLibrary> library,
                          const std::vector<int>& boats) {
   if (!library) throw std::invalid_argument("MissionRun: no plan loaded for '" + label + "'");

@@ -54,6 +54,8 @@ class MissionRun : public sim::ControlHook, public sim::StepObserver, public Mis
   ~MissionRun() override;
 
   void on_control_tick(sim::Simulation& sim) override;
+  // The state of every plan runtime (root plan and resolution plans), in run order.
+  void append_state(StateHasher& out) const override;
   void on_step(const sim::Simulation& sim, const std::vector<sim::SimEvent>& events) override;
 
   bool plan_completed() const { return completed_at_s_.has_value(); }

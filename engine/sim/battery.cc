@@ -75,4 +75,18 @@ const char* to_string(BatteryEventKind k) {
   return "Battery";
 }
 
+void Battery::append_state(StateHasher& out) const {
+  for (std::uint64_t w : rng_.state()) out.add_word(w);
+  out.add_double(level_);
+  out.add_double(energy_used_wh_);
+  out.add_int(updates_in_interval_);
+  out.add_double(interval_distance_m_);
+  out.add_bool(low_sent_);
+  out.add_bool(critical_sent_);
+  out.add_bool(empty_sent_);
+  out.add_double(last_interval_.distance_m);
+  out.add_double(last_interval_.used);
+  out.add_int(interval_count_);
+}
+
 }  // namespace flotilla::sim

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "engine/core/rng.h"
+#include "engine/core/state_hasher.h"
 #include "engine/model/boat_model.h"
 
 namespace flotilla::sim {
@@ -46,6 +47,8 @@ class Battery {
   long interval_count() const { return interval_count_; }
   const model::BatteryParams& params() const { return params_; }
   const RngStream& rng() const { return rng_; }
+  // Everything above that changes during a run, for Simulation::state_hash().
+  void append_state(StateHasher& out) const;
 
  private:
   void drain(double amount, std::vector<BatteryEvent>& events);

@@ -2,7 +2,6 @@
 #include "engine/sim/simulation.h"
 
 #include <cmath>
-#include <cstring>
 #include <stdexcept>
 
 namespace flotilla::sim {
@@ -301,38 +300,34 @@ const BoatStats& Simulation::stats(int boat) const {
   return boats_.at(static_cast<std::size_t>(boat)).stats;
 }
 
-void Simulation::append_state(std::vector<double>& out) const {
-  out.push_back(static_cast<double>(tick_));
-  world_->append_state(out);
-  out.insert(out.end(), {wind_.gust().x(), wind_.gust().y()});
+void Simulation::append_state(StateHasher& out) const {
+  out.add_int(tick_);
+  out.add_word(next_command_);
+  std::vector<double> numbers;
+  world_->append_state(numbers);
+  out.add_doubles(numbers);
+  out.add_double(wind_.gust().x());
+  out.add_double(wind_.gust().y());
+  for (std::uint64_t w : wind_.rng().state()) out.add_word(w);
   for (const BoatRuntime& b : boats_) {
-    out.push_back(b.battery.level());
-    out.push_back(b.battery.energy_used_wh());
-    out.push_back(b.stats.distance_m);
-    b.controller.append_state(out);
+    b.battery.append_state(out);
+    out.add_double(b.stats.distance_m);
+    out.add_int(b.stats.collisions);
+    out.add_int(b.stats.waypoints_reached);
+    out.add_double(b.last_position.x());
+    out.add_double(b.last_position.y());
+    numbers.clear();
+    b.controller.append_state(numbers);
+    out.add_doubles(numbers);
   }
+  out.add_bool(hook_ != nullptr);
+  if (hook_ != nullptr) hook_->append_state(out);
 }
 
 std::uint64_t Simulation::state_hash() const {
-  std::vector<double> s;
-  append_state(s);
-  std::uint64_t h = 0xcbf29ce484222325ULL;
-  for (double v : s) {
-    std::uint64_t bits = 0;
-    std::memcpy(&bits, &v, sizeof bits);
-    for (int i = 0; i < 8; ++i) {
-      h ^= (bits >> (8 * i)) & 0xffU;
-      h *= 0x100000001b3ULL;
-    }
-  }
-  // RNG states are part of the state too.
-  for (const BoatRuntime& b : boats_) {
-    for (std::uint64_t w : b.battery.rng().state()) {
-      h ^= w;
-      h *= 0x100000001b3ULL;
-    }
-  }
-  return h;
+  StateHasher h;
+  append_state(h);
+  return h.value();
 }
 
 }  // namespace flotilla::sim

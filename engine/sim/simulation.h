@@ -4,8 +4,8 @@
 // ("wind", "battery/<boat>").
 //
 // Model/state split: the scenario and boat models never change during a run; everything that does
-// (poses, fans, batteries, controllers, RNG states) is reachable through state_hash() and
-// append_state().
+// (poses, fans, batteries, controllers, RNG states, the control hook's plan runtimes) is reachable
+// through state_hash() and append_state().
 #pragma once
 
 #include <memory>
@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/core/state_hasher.h"
 #include "engine/fields/current_field.h"
 #include "engine/fields/wind_field.h"
 #include "engine/model/boat_model.h"
@@ -33,6 +34,8 @@ class ControlHook {
  public:
   virtual ~ControlHook() = default;
   virtual void on_control_tick(Simulation& sim) = 0;
+  // The hook's own dynamic state (e.g. its plan runtimes), part of Simulation::state_hash().
+  virtual void append_state(StateHasher& /*out*/) const {}
 };
 
 class StepObserver {
@@ -106,8 +109,10 @@ class Simulation {
   void record_mission_event(TraceMissionEvent event);
   const std::vector<TraceMissionEvent>& last_mission_events() const { return mission_events_; }
 
-  // Every number of the dynamic state, and its FNV-1a hash (determinism checks).
-  void append_state(std::vector<double>& out) const;
+  // The whole dynamic state (tick, bodies, wind gusts and RNG, batteries with their RNGs,
+  // controllers, statistics, the control hook's state), and its hash (determinism checks and the
+  // golden tests in tests/golden).
+  void append_state(StateHasher& out) const;
   std::uint64_t state_hash() const;
 
  private:

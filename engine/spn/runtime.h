@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/core/state_hasher.h"
 #include "engine/spn/event.h"
 #include "engine/spn/net.h"
 #include "engine/spn/recorder.h"
@@ -102,6 +103,8 @@ class Runtime {
   // Snapshot / restore of the full state (handlers and records are not part of it).
   RuntimeState snapshot() const { return state_; }
   void restore(const RuntimeState& state);
+  // Feeds that full state to `out` (runtime_state_hash.cc), e.g. for Simulation::state_hash().
+  void append_state(StateHasher& out) const;
 
   const std::vector<Record>& records() const { return records_; }
   void clear_records() { records_.clear(); }

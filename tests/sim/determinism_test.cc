@@ -61,6 +61,39 @@ TEST(Determinism, DifferentSeedGivesDifferentBatteryTrace) {
   EXPECT_GT(differing, static_cast<int>(a.samples.size()) / 2);
 }
 
+// No boats and no gusts: two seeds differ only in the wind's RNG stream, which the state hash
+// covers (a run restored from such a state must draw the same gusts).
+TEST(Determinism, StateHashCoversTheWindRng) {
+  world::ScenarioSpec s = testing::open_scenario(0, world::Fidelity::kPlanar);
+  s.sim.seed = 1;
+  world::ScenarioSpec t = s;
+  t.sim.seed = 2;
+  Simulation x(s, testing::default_models(s));
+  Simulation y(t, testing::default_models(t));
+  testing::run_for(x, 1.0);
+  testing::run_for(y, 1.0);
+  EXPECT_NE(x.state_hash(), y.state_hash());
+}
+
+// A control hook's own state (the mission layer's plan runtimes) is part of the state hash.
+TEST(Determinism, StateHashCoversTheControlHook) {
+  struct CountingHook : ControlHook {
+    void on_control_tick(Simulation& /*sim*/) override { ++ticks; }
+    void append_state(StateHasher& out) const override { out.add_int(ticks + offset); }
+    int ticks = 0;
+    int offset = 0;
+  };
+  const world::ScenarioSpec s = testing::open_scenario(1, world::Fidelity::kPlanar);
+  Simulation sim(s, testing::default_models(s));
+  const std::uint64_t bare = sim.state_hash();
+  CountingHook hook;
+  sim.set_control_hook(&hook);
+  const std::uint64_t hooked = sim.state_hash();
+  EXPECT_NE(hooked, bare);
+  hook.offset = 1;  // only the hook's state changes
+  EXPECT_NE(sim.state_hash(), hooked);
+}
+
 TEST(Determinism, StateHashMatchesSideBySide) {
   const world::ScenarioSpec s = busy_scenario(3);
   Simulation x(s, testing::default_models(s));

@@ -3,7 +3,9 @@
 // a snapshot restored and continued reproduces the rest of the run.
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <functional>
+#include <set>
 
 #include "engine/spn/replay.h"
 #include "tests/spn/clv_harness.h"
@@ -112,6 +114,39 @@ TEST(Determinism, SnapshotRestoreReproducesTheRestOfTheRun) {
     for (std::size_t i = cut; i < steps.size(); ++i) steps[i](h);
     EXPECT_EQ(h.rt.records_jsonl(), original) << "cut after step " << cut;
   }
+}
+
+std::uint64_t state_hash(const Runtime& rt) {
+  StateHasher h;
+  rt.append_state(h);
+  return h.value();
+}
+
+// Runtime::append_state covers the whole RuntimeState: runs of the same steps hash alike at every
+// cut, a queued event or a moved clock changes the hash, and restoring a snapshot restores it.
+TEST(Determinism, StateHashFollowsTheRuntimeState) {
+  auto steps = mission_steps();
+  Harness a(testing::repo_plan("clv_interrupts.yaml"));
+  Harness b(testing::repo_plan("clv_interrupts.yaml"));
+  std::set<std::uint64_t> seen;
+  for (auto& step : steps) {
+    step(a);
+    step(b);
+    ASSERT_EQ(state_hash(a.rt), state_hash(b.rt));
+    seen.insert(state_hash(a.rt));
+  }
+  EXPECT_EQ(seen.size(), steps.size()) << "some steps left the state hash unchanged";
+
+  const RuntimeState snap = a.rt.snapshot();
+  const std::uint64_t before = state_hash(a.rt);
+  InputEvent ev;
+  ev.class_name = "AbortMissionReceived";
+  a.rt.post(ev);  // queued, not yet processed
+  EXPECT_NE(state_hash(a.rt), before);
+  a.rt.restore(snap);
+  EXPECT_EQ(state_hash(a.rt), before);
+  a.rt.advance_to(a.rt.now_s() + 1.0);  // the clock alone
+  EXPECT_NE(state_hash(a.rt), before);
 }
 
 TEST(Determinism, RecordsAreJsonLines) {
