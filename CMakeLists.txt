@@ -15,6 +15,7 @@ option(FLOTILLA_BUILD_BENCH "Build the Google Benchmark binaries" ON)
 option(FLOTILLA_FUZZ "Build libFuzzer targets (needs clang)" OFF)
 
 include(cmake/FlotillaWarnings.cmake)
+include(cmake/FlotillaLayers.cmake)
 include(cmake/FlotillaDeps.cmake)
 include(cmake/FlotillaEmbed.cmake)
 

@@ -1,4 +1,4 @@
-# Engine libraries, one per layer (see docs/architecture.md for who may depend on whom).
+# Engine libraries, one per layer; who may use whom: cmake/layers.txt (docs/architecture.md).
 add_subdirectory(core)
 foreach(layer spn world model fields physics sim planning mission)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)

@@ -11,10 +11,9 @@ flotilla_library(render
   SOURCES gl_api.cc osmesa_context.cc egl_context.cc gl_context.cc image.cc png_io.cc font.cc
           camera.cc tessellate.cc scene_state.cc scene_geometry.cc renderer.cc shaders.cc
           video_encoder.cc frame_schedule.cc frame_output.cc render_job.cc
-  PUBLIC_DEPS flotilla::core flotilla::fields flotilla::model flotilla::trace Threads::Threads
+  PUBLIC_DEPS Threads::Threads
   PRIVATE_DEPS PkgConfig::OSMESA PkgConfig::EGL PkgConfig::FREETYPE PkgConfig::LIBPNG
                PkgConfig::LIBAV)
 
 flotilla_library(render_live
-  SOURCES live_trace.cc live_frames.cc
-  PUBLIC_DEPS flotilla::render flotilla::sim)
+  SOURCES live_trace.cc live_frames.cc)

@@ -3,5 +3,4 @@
 flotilla_library(mission
   SOURCES mission_loader.cc boat_proxy.cc agent_services.cc simulated_operator.cc mission_run.cc
           mission_handlers.cc mission_records.cc mission_summary.cc scenario_run.cc
-  PUBLIC_DEPS flotilla::core flotilla::world flotilla::sim flotilla::spn flotilla::planning
   PRIVATE_DEPS nlohmann_json::nlohmann_json)

@@ -2,5 +2,4 @@
 flotilla_library(model
   SOURCES boat_model.cc model_loader.cc urdf_reader.cc sidecar_reader.cc mesh_loader.cc
           primitive_meshes.cc inertia.cc
-  PUBLIC_DEPS flotilla::core
   PRIVATE_DEPS urdfdom::urdfdom_model assimp::assimp)

@@ -3,10 +3,8 @@
 # can play traces back without linking the physics.
 flotilla_library(trace
   SOURCES trace_format.cc trace_reader.cc
-  PUBLIC_DEPS flotilla::core
   PRIVATE_DEPS nlohmann_json::nlohmann_json)
 flotilla_library(sim
   SOURCES battery.cc boat_controller.cc simulation.cc trace_writer.cc csv_writer.cc run_summary.cc
           scenario_setup.cc
-  PUBLIC_DEPS flotilla::core flotilla::fields flotilla::model flotilla::physics flotilla::trace
   PRIVATE_DEPS nlohmann_json::nlohmann_json)

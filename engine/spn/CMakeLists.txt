@@ -3,4 +3,4 @@
 flotilla_library(spn
   SOURCES value.cc requirement.cc catalogue.cc markup.cc net.cc plan_loader.cc plan_validator.cc
           runtime.cc runtime_state_hash.cc firing.cc recorder.cc replay.cc dot_export.cc pnml_import.cc pt_analysis.cc
-  PUBLIC_DEPS flotilla::core yaml-cpp)
+  PUBLIC_DEPS yaml-cpp)

@@ -2,4 +2,4 @@
 flotilla_test(planning_tests
   SOURCES path_planner_test.cc allocation_test.cc assembly_points_test.cc
           location_generator_test.cc
-  DEPS flotilla::planning)
+  DEPS flotilla::planning flotilla::world)

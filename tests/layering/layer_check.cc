@@ -1,0 +1,120 @@
+// Layer table parsing and the include scan of tests/layering.
+#include "tests/layering/layer_check.h"
+
+#include <sstream>
+
+namespace flotilla::layering {
+namespace {
+
+std::vector<std::string> words(const std::string& text) {
+  std::istringstream in(text);
+  std::vector<std::string> out;
+  for (std::string w; in >> w;) out.push_back(w);
+  return out;
+}
+
+std::string join(const std::set<std::string>& names) {
+  std::string out;
+  for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out;
+}
+
+}  // namespace
+
+const Layer* LayerTable::owner(const std::string& path) const {
+  const Layer* best = nullptr;
+  std::size_t best_length = 0;
+  for (const Layer& l : layers) {
+    for (const std::string& p : l.prefixes) {
+      if (path.starts_with(p) && p.size() > best_length) {
+        best = &l;
+        best_length = p.size();
+      }
+    }
+  }
+  return best;
+}
+
+std::set<std::string> LayerTable::reachable(const std::string& layer) const {
+  std::set<std::string> seen;
+  std::vector<std::string> todo = {layer};
+  while (!todo.empty()) {
+    const std::string name = todo.back();
+    todo.pop_back();
+    if (!seen.insert(name).second) continue;
+    for (const Layer& l : layers) {
+      if (l.name == name) todo.insert(todo.end(), l.uses.begin(), l.uses.end());
+    }
+  }
+  return seen;
+}
+
+LayerTable parse_layer_table(const std::string& text, const std::string& table_path,
+                             std::vector<std::string>& errors) {
+  LayerTable table;
+  std::istringstream in(text);
+  int number = 0;
+  for (std::string line; std::getline(in, line);) {
+    ++number;
+    if (line.empty() || line[0] == '#') continue;
+    const std::size_t colon = line.find(':');
+    const std::vector<std::string> head = words(line.substr(0, colon));
+    if (colon == std::string::npos || head.size() < 2) {
+      errors.push_back(table_path + ":" + std::to_string(number) +
+                       ":1: error: expected 'name prefix... : uses...' (uses '-' for none)");
+      continue;
+    }
+    Layer l;
+    l.name = head[0];
+    l.prefixes.assign(head.begin() + 1, head.end());
+    l.line = number;
+    for (const std::string& u : words(line.substr(colon + 1))) {
+      if (u != "-") l.uses.push_back(u);
+    }
+    table.layers.push_back(l);
+  }
+  for (const Layer& l : table.layers) {
+    for (const std::string& u : l.uses) {
+      bool known = false;
+      for (const Layer& other : table.layers) known = known || other.name == u;
+      if (!known) {
+        errors.push_back(table_path + ":" + std::to_string(l.line) + ":1: error: layer '" + l.name +
+                         "' uses '" + u + "', which is not a layer of the table");
+      }
+    }
+  }
+  return table;
+}
+
+std::vector<std::string> check_includes(const LayerTable& table,
+                                        const std::map<std::string, std::string>& files,
+                                        const std::string& table_path) {
+  std::vector<std::string> errors;
+  for (const auto& [path, text] : files) {
+    const Layer* from = table.owner(path);
+    if (from == nullptr) continue;
+    const std::set<std::string> allowed = table.reachable(from->name);
+    std::istringstream in(text);
+    int number = 0;
+    for (std::string line; std::getline(in, line);) {
+      ++number;
+      const std::size_t hash = line.find_first_not_of(" \t");
+      if (hash == std::string::npos || line.compare(hash, 1, "#") != 0) continue;
+      const std::size_t word = line.find_first_not_of(" \t", hash + 1);
+      if (word == std::string::npos || line.compare(word, 7, "include") != 0) continue;
+      const std::size_t open = line.find('"', word + 7);
+      const std::size_t close = open == std::string::npos ? open : line.find('"', open + 1);
+      if (close == std::string::npos) continue;  // <system> headers
+      const std::string header = line.substr(open + 1, close - open - 1);
+      const Layer* to = table.owner(header);
+      if (to == nullptr || allowed.count(to->name) != 0) continue;
+      errors.push_back(path + ":" + std::to_string(number) + ":" + std::to_string(hash + 1) +
+                       ": error: '" + from->name + "' may not include \"" + header + "\" (layer '" +
+                       to->name + "'); '" + from->name + "' reaches only " + join(allowed) + " (" +
+                       table_path + ")");
+    }
+  }
+  return errors;
+}
+
+}  // namespace flotilla::layering
