@@ -56,7 +56,8 @@ class DiagnosticSink {
   std::vector<Diagnostic> diagnostics_;
 };
 
-// The closest candidate to `word` by edit distance, or "" when none is close ("did you mean" hints).
+// The closest candidate to `word` by edit distance, or "" when none is close ("did you mean"
+// hints).
 std::string closest_match(const std::string& word, const std::vector<std::string>& candidates);
 
 }  // namespace flotilla

@@ -16,7 +16,9 @@ std::map<std::string, std::string_view>& builtin_files() {
   return files;
 }
 
-bool is_builtin(const std::string& path) { return path.starts_with(kBuiltinPrefix); }
+bool is_builtin(const std::string& path) {
+  return path.starts_with(kBuiltinPrefix);
+}
 
 // Lexically normalises "a/b/../c" for builtin paths (no filesystem access).
 std::string normalise(const std::string& path) {
@@ -31,7 +33,8 @@ void register_builtin_file(std::string relative_path, std::string_view bytes) {
 
 std::optional<std::string> read_file(const std::string& path) {
   if (is_builtin(path)) {
-    const std::string key = std::string(kBuiltinPrefix) + normalise(path.substr(kBuiltinPrefix.size()));
+    const std::string key =
+        std::string(kBuiltinPrefix) + normalise(path.substr(kBuiltinPrefix.size()));
     auto it = builtin_files().find(key);
     if (it == builtin_files().end()) return std::nullopt;
     return std::string(it->second);

@@ -18,20 +18,29 @@ const std::string& empty_path() {
 std::string describe(const YAML::Node& n) {
   if (!n.IsDefined()) return "nothing";
   switch (n.Type()) {
-    case YAML::NodeType::Null: return "null";
-    case YAML::NodeType::Scalar: return "'" + n.Scalar() + "'";
-    case YAML::NodeType::Sequence: return "a list";
-    case YAML::NodeType::Map: return "a mapping";
-    default: return "nothing";
+    case YAML::NodeType::Null:
+      return "null";
+    case YAML::NodeType::Scalar:
+      return "'" + n.Scalar() + "'";
+    case YAML::NodeType::Sequence:
+      return "a list";
+    case YAML::NodeType::Map:
+      return "a mapping";
+    default:
+      return "nothing";
   }
 }
 
 // Node tags: a quoted scalar has tag "!" in yaml-cpp; those are strings, never numbers or booleans.
-bool is_quoted(const YAML::Node& n) { return n.Tag() == "!"; }
+bool is_quoted(const YAML::Node& n) {
+  return n.Tag() == "!";
+}
 
 }  // namespace
 
-const std::string& YamlValue::path() const { return path_ ? *path_ : empty_path(); }
+const std::string& YamlValue::path() const {
+  return path_ ? *path_ : empty_path();
+}
 
 SourceLocation YamlValue::where() const {
   SourceLocation loc{path(), 0, 0};
@@ -144,8 +153,8 @@ MapReader::MapReader(const YamlValue& value, DiagnosticSink& sink, std::string w
     : value_(value), sink_(sink), what_(std::move(what)) {
   ok_ = value_.is_map();
   if (!ok_) {
-    sink_.error(value_.where(), what_ + " must be a mapping (key: value), got " +
-                                    describe(value_.node()));
+    sink_.error(value_.where(),
+                what_ + " must be a mapping (key: value), got " + describe(value_.node()));
   }
 }
 

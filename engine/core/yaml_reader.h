@@ -1,6 +1,6 @@
-// Strict YAML reading for world, scenario, model and plan files: every value knows its file, line and
-// column; unknown keys, wrong types and missing keys become diagnostics (with "did you mean" hints)
-// in a DiagnosticSink instead of exceptions, so one pass reports every problem of a file.
+// Strict YAML reading for world, scenario, model and plan files: every value knows its file, line
+// and column; unknown keys, wrong types and missing keys become diagnostics (with "did you mean"
+// hints) in a DiagnosticSink instead of exceptions, so one pass reports every problem of a file.
 #pragma once
 
 #include <yaml-cpp/yaml.h>
@@ -31,7 +31,8 @@ class YamlValue {
   bool is_sequence() const { return node_.IsSequence(); }
   bool is_scalar() const { return node_.IsScalar(); }
 
-  // Typed scalar reads; on a wrong type an error naming `what` goes to the sink and nullopt returns.
+  // Typed scalar reads; on a wrong type an error naming `what` goes to the sink and nullopt
+  // returns.
   std::optional<double> as_double(DiagnosticSink& sink, const std::string& what) const;
   std::optional<long long> as_int(DiagnosticSink& sink, const std::string& what) const;
   std::optional<bool> as_bool(DiagnosticSink& sink, const std::string& what) const;
@@ -59,8 +60,8 @@ class MapReader {
   // `what` names the mapping in messages ("boat", "world.current").
   MapReader(const YamlValue& value, DiagnosticSink& sink, std::string what);
 
-  bool ok() const { return ok_; }  // false when the value was not a mapping
-  bool has(const std::string& key);  // also marks the key as known
+  bool ok() const { return ok_; }         // false when the value was not a mapping
+  bool has(const std::string& key);       // also marks the key as known
   YamlValue get(const std::string& key);  // undefined YamlValue when absent; marks the key as known
   // Reports "missing key" at the mapping when absent.
   YamlValue required(const std::string& key);

@@ -93,8 +93,8 @@ struct Trace {
   std::vector<TraceSample> samples;
   std::vector<TraceEvent> events;
   std::vector<TraceMissionEvent> mission;  // in file order
-  std::optional<TraceEnd> end;  // absent when the run was killed before it could finish
-  bool truncated = false;       // the last line was incomplete and was ignored
+  std::optional<TraceEnd> end;             // absent when the run was killed before it could finish
+  bool truncated = false;                  // the last line was incomplete and was ignored
 };
 
 // Boat states at time t, linearly interpolated between the two samples around t (angles along the

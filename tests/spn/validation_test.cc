@@ -225,8 +225,8 @@ TEST(Validation, MissingSubMissionFile) {
 }
 
 TEST(Validation, IncludeCycle) {
-  testing::add_builtin_file("cycle_b.yaml",
-                    with_line(5, "  - {name: start, start: true, submissions: [cycle_a.yaml]}"));
+  testing::add_builtin_file(
+      "cycle_b.yaml", with_line(5, "  - {name: start, start: true, submissions: [cycle_a.yaml]}"));
   EXPECT_EQ(messages("cycle_a.yaml",
                      with_line(5, "  - {name: start, start: true, submissions: [cycle_b.yaml]}")),
             "builtin:test/cycle_b.yaml:5:46: error: sub-mission 'builtin:test/cycle_a.yaml' "
@@ -235,8 +235,9 @@ TEST(Validation, IncludeCycle) {
 }
 
 TEST(Validation, InheritedVariableMissingOrMistypedInParent) {
-  testing::add_builtin_file("child_inherits.yaml",
-                    with_line(3, "variables: {paths: {type: proxy_paths, scope: inherited}}"));
+  testing::add_builtin_file(
+      "child_inherits.yaml",
+      with_line(3, "variables: {paths: {type: proxy_paths, scope: inherited}}"));
   const std::string include =
       with_line(5, "  - {name: start, start: true, submissions: [child_inherits.yaml]}");
   EXPECT_EQ(messages("parent_lacks.yaml", include),
@@ -271,7 +272,7 @@ TEST(Validation, VariableDeclarations) {
 
 TEST(Validation, GlobalVariableWithTwoTypes) {
   testing::add_builtin_file("global_b.yaml",
-                    with_line(3, "variables: {home: {type: points, scope: global}}"));
+                            with_line(3, "variables: {home: {type: points, scope: global}}"));
   const std::string text =
       with_line(3, "variables: {home: {type: point, scope: global}}",
                 with_line(6, "  - {name: end, end: true, submissions: [global_b.yaml]}"));
@@ -330,8 +331,8 @@ TEST(Validation, WarningBatteryCriticalHandling) {
 TEST(Validation, RepositoryPlansAreClean) {
   // Every plan in plans/ loads with no error and no warning (issue 4: "all must validate clean").
   std::vector<std::string> files;
-  for (const auto& e : std::filesystem::directory_iterator(std::string(FLOTILLA_SOURCE_DIR) +
-                                                           "/plans")) {
+  for (const auto& e :
+       std::filesystem::directory_iterator(std::string(FLOTILLA_SOURCE_DIR) + "/plans")) {
     if (e.path().extension() == ".yaml") files.push_back(e.path().filename().string());
   }
   std::sort(files.begin(), files.end());
