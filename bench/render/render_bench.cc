@@ -27,8 +27,11 @@ sim::Trace lake_trace(int boats) {
   // A vortex instead of the lake's uniform current, so the tint texture has something to show.
   t.header.world.current.field = world::VortexCurrent{{80.0, 100.0}, 25.0, 0.5};
   const std::string model = std::string(FLOTILLA_SOURCE_DIR) + "/models/airboat/airboat.urdf";
-  for (int b = 0; b < boats; ++b)
-    t.header.boats.push_back({"b" + std::to_string(b), "airboat", model});
+  for (int b = 0; b < boats; ++b) {
+    std::string name = "b";  // not `"b" + std::string&&`: GCC 12's bogus -Wrestrict (PR 105651)
+    name += std::to_string(b);
+    t.header.boats.push_back({name, "airboat", model});
+  }
   for (int k = 0; k <= 1200; ++k) {
     sim::TraceSample s;
     s.tick = k;

@@ -144,15 +144,19 @@ std::string to_dot(const PlanLibrary& library, int plan_index, const DotMarking*
     const TransitionSpec& t = plan.transitions[i];
     for (const InEdge& e : t.in_edges) {
       std::string label;
-      for (const InRequirement& r : e.requirements)
-        label += (label.empty() ? "" : "\n") + to_string(r);
+      for (const InRequirement& r : e.requirements) {
+        if (!label.empty()) label += '\n';  // not `"\n" + std::string&&`: GCC PR 105651
+        label += to_string(r);
+      }
       s += "  p" + std::to_string(e.place) + " -> t" + std::to_string(i);
       s += label.empty() ? ";\n" : " [label=" + quoted(label) + "];\n";
     }
     for (const OutEdge& e : t.out_edges) {
       std::string label;
-      for (const OutRequirement& r : e.requirements)
-        label += (label.empty() ? "" : "\n") + to_string(r);
+      for (const OutRequirement& r : e.requirements) {
+        if (!label.empty()) label += '\n';
+        label += to_string(r);
+      }
       s += "  t" + std::to_string(i) + " -> p" + std::to_string(e.place);
       s += label.empty() ? ";\n" : " [label=" + quoted(label) + "];\n";
     }

@@ -40,7 +40,13 @@ std::optional<std::vector<Point>> parse_points(const YamlValue& node, Diagnostic
 }
 
 std::string point_json(const Point& p) {
-  return "[" + format_double(p.x) + "," + format_double(p.y) + "]";
+  // Appended piece by piece: `"[" + std::string&&` trips GCC 12's bogus -Wrestrict (PR 105651).
+  std::string s = "[";
+  s += format_double(p.x);
+  s += ',';
+  s += format_double(p.y);
+  s += ']';
+  return s;
 }
 
 std::string points_json(const std::vector<Point>& ps) {

@@ -5,7 +5,12 @@ namespace flotilla::world {
 
 std::string format_location(const SourceLocation& where) {
   std::string s = where.path.empty() ? "<input>" : where.path;
-  if (where.line > 0) s += ":" + std::to_string(where.line) + ":" + std::to_string(where.column);
+  if (where.line > 0) {  // appended piece by piece: GCC 12's bogus -Wrestrict (PR 105651)
+    s += ':';
+    s += std::to_string(where.line);
+    s += ':';
+    s += std::to_string(where.column);
+  }
   return s;
 }
 

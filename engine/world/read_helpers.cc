@@ -13,7 +13,13 @@ std::string format_number(double v) {
 }
 
 std::string format_point(const Vec2& p) {
-  return "(" + format_number(p.x()) + ", " + format_number(p.y()) + ")";
+  // Appended piece by piece: `"(" + std::string&&` trips GCC 12's bogus -Wrestrict (PR 105651).
+  std::string s = "(";
+  s += format_number(p.x());
+  s += ", ";
+  s += format_number(p.y());
+  s += ')';
+  return s;
 }
 
 std::optional<Vec2> read_vec2(const YamlValue& v, DiagnosticSink& sink, const std::string& what) {

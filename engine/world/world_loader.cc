@@ -52,7 +52,9 @@ void read_locations(LayeredMap& m, std::vector<NamedPoint>* out, NameRegistry& n
     std::optional<NamedPoint> p;
     if (items[i].is_sequence()) {
       if (auto xy = read_vec2(items[i], m.sink(), what)) {
-        p = NamedPoint{"L" + std::to_string(i + 1), *xy, items[i].where()};
+        std::string name = "L";  // not `"L" + std::string&&`: GCC 12's bogus -Wrestrict (PR 105651)
+        name += std::to_string(i + 1);
+        p = NamedPoint{std::move(name), *xy, items[i].where()};
       }
     } else {
       p = read_named_point(items[i], m.sink(), what);
