@@ -7,7 +7,7 @@ packages=(
   libbullet-dev libeigen3-dev libassimp-dev liburdfdom-dev liburdfdom-headers-dev
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   googletest libgtest-dev libgmock-dev libbenchmark-dev
-  clang libclang-rt-14-dev
+  clang libclang-rt-14-dev clang-format clang-tidy python3
   libosmesa6-dev libegl-dev libfreetype-dev fonts-dejavu-core libpng-dev
   libavcodec-dev libavformat-dev libavutil-dev libswscale-dev
 )

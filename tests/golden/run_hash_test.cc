@@ -4,7 +4,10 @@
 // A change of behaviour, however small, fails here with both hashes printed. When the change is
 // intended, rewrite the stored values and commit them with the change:
 //   FLOTILLA_UPDATE_GOLDEN=1 ctest --test-dir build/ci -R GoldenRun
-// (the render goldens, tests/render/golden/, update with the same variable).
+// (the render goldens, tests/render/golden/, update with the same variable). The values are the
+// same in the ci (RelWithDebInfo, -O2) and Debug (-O0, as the asan preset) builds (checked): no
+// -ffast-math, and the default x86-64 target has no FMA instructions to contract into, so the
+// optimisation level does not change a result. A -march=native build may differ.
 #include <gtest/gtest.h>
 
 #include <cstdint>
@@ -34,7 +37,7 @@ struct GoldenRunCase {
 };
 
 // gtest prints a failing case by its name.
-void PrintTo(const GoldenRunCase& c, std::ostream* os) {
+void PrintTo(const GoldenRunCase& c, std::ostream* os) {  // NOLINT(readability-identifier-naming)
   *os << c.name;
 }
 

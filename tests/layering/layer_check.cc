@@ -15,7 +15,10 @@ std::vector<std::string> words(const std::string& text) {
 
 std::string join(const std::set<std::string>& names) {
   std::string out;
-  for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
+  for (const std::string& n : names) {
+    if (!out.empty()) out += ", ";
+    out += n;
+  }
   return out;
 }
 
@@ -60,8 +63,10 @@ LayerTable parse_layer_table(const std::string& text, const std::string& table_p
     const std::size_t colon = line.find(':');
     const std::vector<std::string> head = words(line.substr(0, colon));
     if (colon == std::string::npos || head.size() < 2) {
-      errors.push_back(table_path + ":" + std::to_string(number) +
-                       ":1: error: expected 'name prefix... : uses...' (uses '-' for none)");
+      std::ostringstream e;
+      e << table_path << ':' << number
+        << ":1: error: expected 'name prefix... : uses...' (uses '-' for none)";
+      errors.push_back(e.str());
       continue;
     }
     Layer l;
@@ -78,8 +83,10 @@ LayerTable parse_layer_table(const std::string& text, const std::string& table_p
       bool known = false;
       for (const Layer& other : table.layers) known = known || other.name == u;
       if (!known) {
-        errors.push_back(table_path + ":" + std::to_string(l.line) + ":1: error: layer '" + l.name +
-                         "' uses '" + u + "', which is not a layer of the table");
+        std::ostringstream e;
+        e << table_path << ':' << l.line << ":1: error: layer '" << l.name << "' uses '" << u
+          << "', which is not a layer of the table";
+        errors.push_back(e.str());
       }
     }
   }
@@ -108,10 +115,11 @@ std::vector<std::string> check_includes(const LayerTable& table,
       const std::string header = line.substr(open + 1, close - open - 1);
       const Layer* to = table.owner(header);
       if (to == nullptr || allowed.count(to->name) != 0) continue;
-      errors.push_back(path + ":" + std::to_string(number) + ":" + std::to_string(hash + 1) +
-                       ": error: '" + from->name + "' may not include \"" + header + "\" (layer '" +
-                       to->name + "'); '" + from->name + "' reaches only " + join(allowed) + " (" +
-                       table_path + ")");
+      std::ostringstream e;
+      e << path << ':' << number << ':' << hash + 1 << ": error: '" << from->name
+        << "' may not include \"" << header << "\" (layer '" << to->name << "'); '" << from->name
+        << "' reaches only " << join(allowed) << " (" << table_path << ")";
+      errors.push_back(e.str());
     }
   }
   return errors;

@@ -51,7 +51,7 @@ TEST(Layering, EveryIncludeOfTheTreeIsAllowed) {
       const std::string ext = entry.path().extension().string();
       if (!entry.is_regular_file() || (ext != ".h" && ext != ".cc")) continue;
       const std::string rel = std::filesystem::relative(entry.path(), kRoot).string();
-      if (table.owner(rel) == nullptr) unowned.push_back(rel + ": no layer of " + kTablePath);
+      if (table.owner(rel) == nullptr) unowned.push_back(rel + ": no layer of cmake/layers.txt");
       files[rel] = read_file(entry.path().string()).value_or("");
     }
   }

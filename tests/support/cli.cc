@@ -42,6 +42,7 @@ int interrupt_flotilla(const std::vector<std::string>& args, const std::function
   std::vector<std::string> words = {flotilla_binary()};
   words.insert(words.end(), args.begin(), args.end());
   std::vector<char*> argv;
+  argv.reserve(words.size() + 1);
   for (std::string& w : words) argv.push_back(w.data());
   argv.push_back(nullptr);
   const pid_t pid = fork();
