@@ -14,6 +14,25 @@
 namespace flotilla::spn {
 namespace {
 
+// The number of items, then each item as `add_one` feeds it.
+template <typename Container, typename AddOne>
+void add_each(StateHasher& out, const Container& items, AddOne add_one) {
+  out.add_word(items.size());
+  for (const auto& item : items) add_one(item);
+}
+
+void add_points(StateHasher& out, const std::vector<Point>& points) {
+  add_each(out, points, [&out](const Point& p) {
+    out.add_double(p.x);
+    out.add_double(p.y);
+  });
+}
+
+template <typename T>
+void add_ints(StateHasher& out, const std::vector<T>& v) {
+  add_each(out, v, [&out](const T& x) { out.add_int(static_cast<std::int64_t>(x)); });
+}
+
 void add_value(StateHasher& out, const Value& v) {
   out.add_word(static_cast<std::uint64_t>(v.type()));
   out.add_word(v.data().index());
@@ -32,25 +51,15 @@ void add_value(StateHasher& out, const Value& v) {
           out.add_double(x.x);
           out.add_double(x.y);
         } else if constexpr (std::is_same_v<T, std::vector<Point>>) {
-          out.add_word(x.size());
-          for (const Point& p : x) {
-            out.add_double(p.x);
-            out.add_double(p.y);
-          }
+          add_points(out, x);
         } else if constexpr (std::is_same_v<T, std::vector<ProxyId>>) {
-          out.add_word(x.size());
-          for (ProxyId p : x) out.add_int(p);
+          add_ints(out, x);
         } else {
           static_assert(std::is_same_v<T, ProxyPaths>);
-          out.add_word(x.size());
-          for (const auto& [proxy, points] : x) {
-            out.add_int(proxy);
-            out.add_word(points.size());
-            for (const Point& p : points) {
-              out.add_double(p.x);
-              out.add_double(p.y);
-            }
-          }
+          add_each(out, x, [&out](const auto& proxy_points) {
+            out.add_int(proxy_points.first);
+            add_points(out, proxy_points.second);
+          });
         }
       },
       v.data());
@@ -62,10 +71,16 @@ void add_token(StateHasher& out, const Token& t) {
   out.add_int(t.task);
 }
 
-template <typename T>
-void add_ints(StateHasher& out, const std::vector<T>& v) {
-  out.add_word(v.size());
-  for (const T& x : v) out.add_int(static_cast<std::int64_t>(x));
+void add_place(StateHasher& out, const PlaceState& p) {
+  add_each(out, p.tokens, [&out](const PlacedToken& t) {
+    add_token(out, t.token);
+    out.add_word(t.entry);
+  });
+  add_each(out, p.entries, [&out](const PlaceEntry& e) {
+    out.add_word(e.id);
+    out.add_int(e.count);
+    add_ints(out, e.outputs);
+  });
 }
 
 void add_instance(StateHasher& out, const InstanceState& s) {
@@ -78,47 +93,28 @@ void add_instance(StateHasher& out, const InstanceState& s) {
   out.add_word(static_cast<std::uint64_t>(s.mode));
   out.add_word(static_cast<std::uint64_t>(s.status));
   out.add_bool(s.complete);
-  out.add_word(s.places.size());
-  for (const PlaceState& p : s.places) {
-    out.add_word(p.tokens.size());
-    for (const PlacedToken& t : p.tokens) {
-      add_token(out, t.token);
-      out.add_word(t.entry);
-    }
-    out.add_word(p.entries.size());
-    for (const PlaceEntry& e : p.entries) {
-      out.add_word(e.id);
-      out.add_int(e.count);
-      add_ints(out, e.outputs);
-    }
-  }
-  out.add_word(s.slots.size());
-  for (const auto& slots : s.slots) {
-    out.add_word(slots.size());
-    for (const SlotState& slot : slots) {
+  add_each(out, s.places, [&out](const PlaceState& p) { add_place(out, p); });
+  add_each(out, s.slots, [&out](const std::vector<SlotState>& slots) {
+    add_each(out, slots, [&out](const SlotState& slot) {
       out.add_bool(slot.received);
       add_ints(out, slot.proxies);
       add_ints(out, slot.tasks);
-    }
-  }
+    });
+  });
   add_ints(out, s.armed);
-  out.add_word(s.locals.size());
-  for (const Value& v : s.locals) add_value(out, v);
-  out.add_word(s.vars.size());
-  for (const VarRef& r : s.vars) {
+  add_each(out, s.locals, [&out](const Value& v) { add_value(out, v); });
+  add_each(out, s.vars, [&out](const VarRef& r) {
     out.add_bool(r.global);
     out.add_word(r.owner);
     out.add_int(r.index);
-  }
+  });
   add_ints(out, s.tasks);
-  out.add_word(s.children.size());
-  for (const ChildRef& c : s.children) {
+  add_each(out, s.children, [&out](const ChildRef& c) {
     out.add_int(c.place);
     out.add_int(c.submission);
     out.add_word(c.child);
-  }
-  out.add_word(s.returned.size());
-  for (const Token& t : s.returned) add_token(out, t);
+  });
+  add_each(out, s.returned, [&out](const Token& t) { add_token(out, t); });
 }
 
 void add_input_event(StateHasher& out, const InputEvent& ev) {
@@ -127,16 +123,14 @@ void add_input_event(StateHasher& out, const InputEvent& ev) {
   out.add_word(ev.cause);
   add_ints(out, ev.relevant_proxies);
   add_ints(out, ev.relevant_tasks);
-  out.add_word(ev.fields.size());
-  for (const auto& [name, value] : ev.fields) {  // a std::map: in name order
-    out.add_text(name);
-    add_value(out, value);
-  }
-  out.add_word(ev.allocations.size());
-  for (const auto& [task, proxy] : ev.allocations) {
-    out.add_int(task);
-    out.add_int(proxy);
-  }
+  add_each(out, ev.fields, [&out](const auto& field) {  // a std::map: in name order
+    out.add_text(field.first);
+    add_value(out, field.second);
+  });
+  add_each(out, ev.allocations, [&out](const std::pair<TaskId, ProxyId>& a) {
+    out.add_int(a.first);
+    out.add_int(a.second);
+  });
 }
 
 }  // namespace
@@ -144,51 +138,42 @@ void add_input_event(StateHasher& out, const InputEvent& ev) {
 void Runtime::append_state(StateHasher& out) const {
   const RuntimeState& s = state_;
   out.add_double(s.now_s);
-  out.add_word(s.proxies.size());
-  for (const std::string& p : s.proxies) out.add_text(p);
-  out.add_word(s.tasks.size());
-  for (const TaskState& t : s.tasks) {
+  add_each(out, s.proxies, [&out](const std::string& p) { out.add_text(p); });
+  add_each(out, s.tasks, [&out](const TaskState& t) {
     out.add_text(t.name);
     out.add_word(t.instance);
     out.add_int(t.proxy);
-  }
-  out.add_word(s.instances.size());
-  for (const InstanceState& i : s.instances) add_instance(out, i);
-  out.add_word(s.globals.size());
-  for (const Value& v : s.globals) add_value(out, v);
+  });
+  add_each(out, s.instances, [&out](const InstanceState& i) { add_instance(out, i); });
+  add_each(out, s.globals, [&out](const Value& v) { add_value(out, v); });
   // An unordered_map: in id order, so the hash does not depend on its bucket layout.
   std::vector<std::pair<OutputId, OutputInfo>> outputs(s.outputs.begin(), s.outputs.end());
   std::sort(outputs.begin(), outputs.end(),
             [](const auto& a, const auto& b) { return a.first < b.first; });
-  out.add_word(outputs.size());
-  for (const auto& [id, info] : outputs) {
-    out.add_word(id);
-    out.add_word(info.instance);
-    out.add_int(info.place);
-    out.add_word(info.entry);
-  }
-  out.add_word(s.armed_by_class.size());
-  for (const std::set<SlotKey>& keys : s.armed_by_class) {
-    out.add_word(keys.size());
-    for (const SlotKey& k : keys) {
+  add_each(out, outputs, [&out](const std::pair<OutputId, OutputInfo>& o) {
+    out.add_word(o.first);
+    out.add_word(o.second.instance);
+    out.add_int(o.second.place);
+    out.add_word(o.second.entry);
+  });
+  add_each(out, s.armed_by_class, [&out](const std::set<SlotKey>& keys) {
+    add_each(out, keys, [&out](const SlotKey& k) {
       out.add_word(k.instance);
       out.add_int(k.transition);
       out.add_int(k.slot);
-    }
-  }
-  out.add_word(s.queue.size());
-  for (const QueuedEvent& q : s.queue) {
+    });
+  });
+  add_each(out, s.queue, [&out](const QueuedEvent& q) {
     out.add_int(q.class_id);
     add_input_event(out, *q.event);
-  }
-  out.add_word(s.timers.size());
-  for (const Timer& t : s.timers) {
+  });
+  add_each(out, s.timers, [&out](const Timer& t) {
     out.add_double(t.due_s);
     out.add_word(t.seq);
     out.add_word(t.cause);
     out.add_word(t.instance);
     out.add_text(t.name);
-  }
+  });
   out.add_word(s.next_output);
   out.add_word(s.next_entry);
   out.add_word(s.next_timer);
