@@ -2,4 +2,5 @@
 # job control (stop flag, SIGINT, progress, exit statuses).
 flotilla_library(core
   SOURCES diagnostics.cc rng.cc file_io.cc yaml_reader.cc geometry.cc run_control.cc
+          state_hasher.cc
   PUBLIC_DEPS Eigen3::Eigen yaml-cpp)

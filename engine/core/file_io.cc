@@ -16,7 +16,9 @@ std::map<std::string, std::string_view>& builtin_files() {
   return files;
 }
 
-bool is_builtin(const std::string& path) { return path.starts_with(kBuiltinPrefix); }
+bool is_builtin(const std::string& path) {
+  return path.starts_with(kBuiltinPrefix);
+}
 
 bool g_builtin_only = false;
 
@@ -37,7 +39,8 @@ void set_builtin_files_only(bool on) {
 
 std::optional<std::string> read_file(const std::string& path) {
   if (is_builtin(path)) {
-    const std::string key = std::string(kBuiltinPrefix) + normalise(path.substr(kBuiltinPrefix.size()));
+    const std::string key =
+        std::string(kBuiltinPrefix) + normalise(path.substr(kBuiltinPrefix.size()));
     auto it = builtin_files().find(key);
     if (it == builtin_files().end()) return std::nullopt;
     return std::string(it->second);

@@ -59,6 +59,15 @@ spn::InstanceId MissionRun::main_mission() const {
   return runs_.at(kMainRun).mission;
 }
 
+void MissionRun::append_state(StateHasher& out) const {
+  out.add_word(static_cast<std::uint64_t>(runs_.size()));
+  for (int r = 0; r < runs_.size(); ++r) {
+    const PlanRun& run = runs_.at(RunIndex{r});
+    out.add_word(run.mission);
+    run.runtime->append_state(out);
+  }
+}
+
 RunIndex MissionRun::make_run(const std::string& label,
                               std::shared_ptr<const spn::PlanLibrary> library,
                               const std::vector<BoatIndex>& boats) {

@@ -2,4 +2,4 @@
 # summary (the layer every front end calls: the CLI, the tests, the benchmarks).
 flotilla_library(session
   SOURCES run_session.cc
-  PUBLIC_DEPS flotilla::core flotilla::sim flotilla::mission nlohmann_json::nlohmann_json)
+  PUBLIC_DEPS nlohmann_json::nlohmann_json)

@@ -401,9 +401,9 @@ TEST(RunSessionSetup, DurationAboveTheLimit) {
   RunSettings s = planar_lake(1e300);
   Messages messages;
   EXPECT_EQ(run_session(s, messages.control()).exit_status, 2);
-  EXPECT_EQ(messages.lines, (std::vector<std::string>{
-                                "E: --duration must be at most 1e+07 s (about 115 days), got "
-                                "1e+300"}));
+  EXPECT_EQ(messages.lines,
+            (std::vector<std::string>{"E: --duration must be at most 1e+07 s (about 115 days), got "
+                                      "1e+300"}));
 }
 
 TEST(RunSessionSetup, UnwritableOutputs) {
