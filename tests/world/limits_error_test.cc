@@ -16,10 +16,7 @@ using testing::TempDir;
 
 class LimitsError : public ::testing::Test {
  protected:
-  std::string at(int line, int col) const {
-    return dir_.file("s.yaml") + ":" + std::to_string(line) + ":" + std::to_string(col) +
-           ": error: ";
-  }
+  std::string at(int line, int col) const { return testing::error_at(dir_, line, col); }
   // `sim:` on line 6 (after one boat on lines 4-5).
   std::string sim_errors(const std::string& sim) const {
     return load_errors(dir_, square_world() + kOneBoat + sim);

@@ -21,10 +21,7 @@ const std::string kWorld =
 
 class ScenarioError : public ::testing::Test {
  protected:
-  std::string at(int line, int col) const {
-    return dir_.file("s.yaml") + ":" + std::to_string(line) + ":" + std::to_string(col) +
-           ": error: ";
-  }
+  std::string at(int line, int col) const { return testing::error_at(dir_, line, col); }
   // Boats on lines 5.., starting at line 6.
   std::string boats_errors(const std::string& boats) const {
     return load_errors(dir_, kWorld + "boats:\n" + boats);

@@ -43,6 +43,10 @@ std::string load_warnings(const TempDir& dir, const std::string& text, const std
   }
 }
 
+std::string error_at(const TempDir& dir, int line, int col, const std::string& name) {
+  return dir.file(name) + ":" + std::to_string(line) + ":" + std::to_string(col) + ": error: ";
+}
+
 std::string square_world(const std::string& world_extra) {
   return "format: flotilla-scenario/1\n"
          "world:\n"

@@ -20,6 +20,8 @@ class TempDir : public test_support::TempDir {
 // per line, warnings left out), or "" when the scenario loaded.
 std::string load_errors(const TempDir& dir, const std::string& text,
                         const std::string& name = "s.yaml");
+// The start of an error line at `line`:`col` of dir/name: "<path>:<line>:<col>: error: ".
+std::string error_at(const TempDir& dir, int line, int col, const std::string& name = "s.yaml");
 // The formatted warnings of a scenario that loads (fails the test when it does not).
 std::string load_warnings(const TempDir& dir, const std::string& text,
                           const std::string& name = "s.yaml");

@@ -15,10 +15,7 @@ using testing::TempDir;
 
 class WorldError : public ::testing::Test {
  protected:
-  std::string at(int line, int col) const {
-    return dir_.file("s.yaml") + ":" + std::to_string(line) + ":" + std::to_string(col) +
-           ": error: ";
-  }
+  std::string at(int line, int col) const { return testing::error_at(dir_, line, col); }
   std::string errors(const std::string& text) const { return load_errors(dir_, text); }
   std::string world_errors(const std::string& world_extra) const {
     return errors(square_world(world_extra) + kOneBoat);
