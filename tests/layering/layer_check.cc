@@ -1,6 +1,7 @@
 // Layer table parsing and the include scan of tests/layering.
 #include "tests/layering/layer_check.h"
 
+#include <initializer_list>
 #include <sstream>
 
 namespace flotilla::layering {
@@ -93,32 +94,65 @@ LayerTable parse_layer_table(const std::string& text, const std::string& table_p
   return table;
 }
 
+namespace {
+
+struct Include {
+  int line = 0, col = 0;
+  std::string header;  // as written between the quotes
+};
+
+// The `#include "..."` lines of a file (<system> headers left out).
+std::vector<Include> quoted_includes(const std::string& text) {
+  std::vector<Include> out;
+  std::istringstream in(text);
+  int number = 0;
+  for (std::string line; std::getline(in, line);) {
+    ++number;
+    const std::size_t hash = line.find_first_not_of(" \t");
+    if (hash == std::string::npos || line.compare(hash, 1, "#") != 0) continue;
+    const std::size_t word = line.find_first_not_of(" \t", hash + 1);
+    if (word == std::string::npos || line.compare(word, 7, "include") != 0) continue;
+    const std::size_t open = line.find('"', word + 7);
+    const std::size_t close = open == std::string::npos ? open : line.find('"', open + 1);
+    if (close == std::string::npos) continue;
+    out.push_back({number, static_cast<int>(hash) + 1, line.substr(open + 1, close - open - 1)});
+  }
+  return out;
+}
+
+bool starts_with_any(const std::string& s, std::initializer_list<const char*> prefixes) {
+  for (const char* p : prefixes) {
+    if (s.starts_with(p)) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
 std::vector<std::string> check_includes(const LayerTable& table,
                                         const std::map<std::string, std::string>& files,
                                         const std::string& table_path) {
   std::vector<std::string> errors;
   for (const auto& [path, text] : files) {
+    const bool product = starts_with_any(path, {"engine/", "render/", "apps/"});
     const Layer* from = table.owner(path);
-    if (from == nullptr) continue;
-    const std::set<std::string> allowed = table.reachable(from->name);
-    std::istringstream in(text);
-    int number = 0;
-    for (std::string line; std::getline(in, line);) {
-      ++number;
-      const std::size_t hash = line.find_first_not_of(" \t");
-      if (hash == std::string::npos || line.compare(hash, 1, "#") != 0) continue;
-      const std::size_t word = line.find_first_not_of(" \t", hash + 1);
-      if (word == std::string::npos || line.compare(word, 7, "include") != 0) continue;
-      const std::size_t open = line.find('"', word + 7);
-      const std::size_t close = open == std::string::npos ? open : line.find('"', open + 1);
-      if (close == std::string::npos) continue;  // <system> headers
-      const std::string header = line.substr(open + 1, close - open - 1);
-      const Layer* to = table.owner(header);
-      if (to == nullptr || allowed.count(to->name) != 0) continue;
+    if (from == nullptr && !product) continue;
+    const std::set<std::string> allowed =
+        from != nullptr ? table.reachable(from->name) : std::set<std::string>{};
+    for (const Include& inc : quoted_includes(text)) {
       std::ostringstream e;
-      e << path << ':' << number << ':' << hash + 1 << ": error: '" << from->name
-        << "' may not include \"" << header << "\" (layer '" << to->name << "'); '" << from->name
-        << "' reaches only " << join(allowed) << " (" << table_path << ")";
+      e << path << ':' << inc.line << ':' << inc.col << ": error: ";
+      if (product && starts_with_any(inc.header, {"bench/", "tests/"})) {
+        e << "product code may not include \"" << inc.header
+          << "\" (bench/ and tests/ are not part of the product: move what both need into a "
+             "library)";
+        errors.push_back(e.str());
+        continue;
+      }
+      const Layer* to = from != nullptr ? table.owner(inc.header) : nullptr;
+      if (to == nullptr || allowed.count(to->name) != 0) continue;
+      e << "'" << from->name << "' may not include \"" << inc.header << "\" (layer '" << to->name
+        << "'); '" << from->name << "' reaches only " << join(allowed) << " (" << table_path << ")";
       errors.push_back(e.str());
     }
   }

@@ -31,7 +31,7 @@ LayerTable parse_layer_table(const std::string& text, const std::string& table_p
 
 // Checks `files` (path relative to the source root -> contents). Only files owned by a layer are
 // checked; every `#include "..."` naming a file of a layer must name one that the file's layer
-// reaches. Includes of paths outside every layer (third-party, tests/, apps/) are not checked.
+// reaches. Product code (engine/, render/, apps/) may not include a bench/ or tests/ header.
 std::vector<std::string> check_includes(const LayerTable& table,
                                         const std::map<std::string, std::string>& files,
                                         const std::string& table_path);

@@ -46,12 +46,14 @@ TEST(Layering, EveryIncludeOfTheTreeIsAllowed) {
   ASSERT_GE(table.layers.size(), 10u);
   std::map<std::string, std::string> files;
   std::vector<std::string> unowned;
-  for (const char* top : {"engine", "render"}) {
+  for (const char* top : {"engine", "render", "apps"}) {
     for (const auto& entry : std::filesystem::recursive_directory_iterator(kRoot + "/" + top)) {
       const std::string ext = entry.path().extension().string();
       if (!entry.is_regular_file() || (ext != ".h" && ext != ".cc")) continue;
       const std::string rel = std::filesystem::relative(entry.path(), kRoot).string();
-      if (table.owner(rel) == nullptr) unowned.push_back(rel + ": no layer of cmake/layers.txt");
+      if (table.owner(rel) == nullptr && !rel.starts_with("apps/")) {
+        unowned.push_back(rel + ": no layer of cmake/layers.txt");
+      }
       files[rel] = read_file(entry.path().string()).value_or("");
     }
   }
@@ -59,6 +61,25 @@ TEST(Layering, EveryIncludeOfTheTreeIsAllowed) {
   EXPECT_TRUE(unowned.empty()) << all(unowned);
   errors = check_includes(table, files, kTablePath);
   EXPECT_TRUE(errors.empty()) << all(errors);
+}
+
+// The product (the libraries and the CLI) never builds on benchmark or test code: apps/ used to
+// include bench/sim/sim_cases.h.
+TEST(Layering, ProductCodeMayNotIncludeBenchOrTests) {
+  const LayerTable t = table_of(kSmallTable);
+  const std::vector<std::string> errors =
+      check_includes(t,
+                     {{"apps/flotilla/cmd_bench.cc", "#include \"bench/sim/sim_cases.h\"\n"},
+                      {"engine/spn/net.cc", "// x\n#include \"tests/support/temp_dir.h\"\n"},
+                      {"tests/spn/net_test.cc", "#include \"tests/support/temp_dir.h\"\n"}},
+                     "t.txt");
+  EXPECT_EQ(all(errors),
+            "apps/flotilla/cmd_bench.cc:1:1: error: product code may not include "
+            "\"bench/sim/sim_cases.h\" (bench/ and tests/ are not part of the product: move what "
+            "both need into a library)\n"
+            "engine/spn/net.cc:2:1: error: product code may not include "
+            "\"tests/support/temp_dir.h\" (bench/ and tests/ are not part of the product: move "
+            "what both need into a library)\n");
 }
 
 TEST(Layering, AWrongIncludeIsReportedAtItsLine) {
@@ -84,7 +105,7 @@ TEST(Layering, UsesAreTransitiveAndTheLongestPrefixOwnsAFile) {
       t,
       {{"engine/mission/run.cc", "#include \"engine/sim/trace_format.h\"\n#include <vector>\n"},
        {"engine/sim/trace_format.h", "#include \"engine/sim/simulation.h\"\n"},
-       {"engine/core/rng.h", "#include \"tests/support/temp_dir.h\"\n"}},
+       {"engine/core/rng.h", "#include \"third_party/xoshiro.h\"\n"}},  // in no layer: not checked
       "t.txt");
   ASSERT_EQ(errors.size(), 1u) << all(errors);
   EXPECT_EQ(errors[0],
