@@ -19,12 +19,20 @@ void add(sim::Trace& t, std::int64_t tick, double time_s, sim::MissionPayload pa
 
 // Five boats sampled at 10 Hz and about 13 mission records a second (plan-runtime records, a
 // marking, boat states, visits, operator actions, incidents), like a busy mission run.
+// "<prefix><n>", appended piece by piece: `"b" + std::to_string(n)` trips GCC 12's bogus
+// -Wrestrict in the release build (PR 105651).
+std::string numbered(char prefix, int n) {
+  std::string s(1, prefix);
+  s += std::to_string(n);
+  return s;
+}
+
 sim::Trace mission_trace(double duration_s) {
   sim::Trace t;
   for (int l = 0; l < 40; ++l) {
-    t.header.world.locations.push_back({"L" + std::to_string(l), {l * 5.0, 10.0}, {}});
+    t.header.world.locations.push_back({numbered('L', l), {l * 5.0, 10.0}, {}});
   }
-  for (int b = 0; b < kBoats; ++b) t.header.boats.push_back({"b" + std::to_string(b), "m", ""});
+  for (int b = 0; b < kBoats; ++b) t.header.boats.push_back({numbered('b', b), "m", ""});
   const int ticks = static_cast<int>(duration_s * 10);
   for (int k = 0; k <= ticks; ++k) {
     sim::TraceSample s;
@@ -49,7 +57,7 @@ sim::Trace mission_trace(double duration_s) {
   for (int sec = 0; sec < static_cast<int>(duration_s); ++sec) {
     const double ts = sec;
     const std::int64_t tick = sec * 10;
-    const std::string boat = "b" + std::to_string(sec % kBoats);
+    const std::string boat = numbered('b', sec % kBoats);
     for (int k = 0; k < 10; ++k) add(t, tick, ts, sim::SpnRuntimeRecord{spn});
     add(t, tick, ts,
         sim::PlanMarking{
@@ -57,7 +65,7 @@ sim::Trace mission_trace(double duration_s) {
     if (sec % 5 == 0) add(t, tick, ts, sim::BoatStateChanged{boat, states[sec % 4]});
     if (sec % 30 == 0) {
       const int l = (sec / 30) % 40;
-      add(t, tick, ts, sim::LocationVisited{boat, "L" + std::to_string(l), l});
+      add(t, tick, ts, sim::LocationVisited{boat, numbered('L', l), l});
     }
     if (sec % 60 == 0) {
       add(t, tick, ts, sim::OperatorAction{sim::OperatorActionKind::kAbortPlan, "", boat, 1});
@@ -67,7 +75,7 @@ sim::Trace mission_trace(double duration_s) {
       add(t, tick, ts, sim::IncidentBegin{{sim::IncidentKind::kBatteryPullout, boat, sec / 300}});
     }
     if (sec % 300 == 100) {
-      const std::string b = "b" + std::to_string((sec - 100) % kBoats);
+      const std::string b = numbered('b', (sec - 100) % kBoats);
       add(t, tick, ts, sim::IncidentEnd{{sim::IncidentKind::kBatteryPullout, b, sec / 300}});
     }
   }

@@ -184,7 +184,9 @@ void read_locations(const LayeredValue& v, world::ScenarioSpec& s, DiagnosticSin
   }
   for (const Vec2& p : points) {
     world::NamedPoint np;
-    np.name = "R" + std::to_string(w.locations.size() + 1);
+    // Appended, not `"R" + std::to_string(...)`: that trips GCC 12's bogus -Wrestrict (PR 105651).
+    np.name = "R";
+    np.name += std::to_string(w.locations.size() + 1);
     np.position_m = p;
     np.where = rm.get("random").where();
     m.locations.push_back(static_cast<int>(w.locations.size()));
