@@ -19,14 +19,10 @@ std::vector<std::string> formatted(const std::vector<Diagnostic>& diagnostics) {
 
 }  // namespace
 
-nlohmann::ordered_json summary_json(const mission::ScenarioRun& run, double wall_time_s,
-                                    const sim::EndReason& end,
-                                    const std::map<std::string, int>& event_counts) {
-  nlohmann::ordered_json j =
-      sim::summary_to_json(sim::summarize(run.simulation(), wall_time_s, end.text(), event_counts));
-  if (const mission::MissionRun* m = run.mission()) {
-    j["mission"] = mission::mission_summary_to_json(m->stats());
-  }
+nlohmann::ordered_json summary_json(const sim::RunSummary& run,
+                                    const std::optional<mission::MissionStats>& mission) {
+  nlohmann::ordered_json j = sim::summary_to_json(run);
+  if (mission) j["mission"] = mission::mission_summary_to_json(*mission);
   return j;
 }
 
@@ -161,17 +157,19 @@ const RunResult& RunSession::run(const JobControl& control) {
     if (const std::string note = out->end_note(r.end); !note.empty()) control.error(note);
   }
 
-  r.summary = summary_json(*run_, r.wall_time_s, r.end, counter_.counts());
+  // Summarised once: the JSON and the terminal table are two views of the same figures.
+  const sim::RunSummary summary =
+      sim::summarize(sim, r.wall_time_s, r.end.text(), counter_.counts());
+  std::optional<mission::MissionStats> mission_stats;
+  if (const mission::MissionRun* m = run_->mission()) mission_stats = m->stats();
+  r.summary = summary_json(summary, mission_stats);
   if (!settings_.summary_path.empty()) {
     std::ofstream out(settings_.summary_path, std::ios::trunc);
     out << r.summary.dump(2) << "\n";
     if (!out) fail("writing summary file '" + settings_.summary_path + "' failed");
   }
-  r.summary_text =
-      sim::summary_text(sim::summarize(sim, r.wall_time_s, r.end.text(), counter_.counts()));
-  if (const mission::MissionRun* m = run_->mission()) {
-    r.summary_text += mission::mission_summary_text(m->stats());
-  }
+  r.summary_text = sim::summary_text(summary);
+  if (mission_stats) r.summary_text += mission::mission_summary_text(*mission_stats);
   if (r.exit_status == exit_status::kInterrupted) {
     control.error("interrupted at t=" + std::to_string(sim.time_s()) + " s; outputs kept");
   }

@@ -15,6 +15,7 @@
 
 #include "engine/core/diagnostics.h"
 #include "engine/core/run_control.h"
+#include "engine/mission/mission_stats.h"
 #include "engine/mission/scenario_run.h"
 #include "engine/sim/csv_writer.h"
 #include "engine/sim/end_reason.h"
@@ -125,8 +126,7 @@ RunResult run_session(RunSettings settings, const JobControl& control);
 
 // The summary of a run as --summary writes it: sim::summary_to_json, plus a "mission" object for a
 // run with a mission.
-nlohmann::ordered_json summary_json(const mission::ScenarioRun& run, double wall_time_s,
-                                    const sim::EndReason& end,
-                                    const std::map<std::string, int>& event_counts);
+nlohmann::ordered_json summary_json(const sim::RunSummary& run,
+                                    const std::optional<mission::MissionStats>& mission);
 
 }  // namespace flotilla::session

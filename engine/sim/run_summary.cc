@@ -57,10 +57,6 @@ nlohmann::json summary_to_json(const RunSummary& s) {
   return j;
 }
 
-std::string summary_json(const RunSummary& s) {
-  return summary_to_json(s).dump(2) + "\n";
-}
-
 std::string summary_text(const RunSummary& s) {
   std::string out;
   char buf[256];

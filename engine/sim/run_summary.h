@@ -49,7 +49,6 @@ RunSummary summarize(const Simulation& sim, double wall_time_s, const std::strin
 // The summary as JSON (keys sorted, as --summary has always written them); a mission run's
 // session adds a "mission" object (mission::mission_summary_to_json).
 nlohmann::json summary_to_json(const RunSummary& s);
-std::string summary_json(const RunSummary& s);  // summary_to_json, pretty-printed
 std::string summary_text(const RunSummary& s);  // a few lines for the terminal
 
 }  // namespace flotilla::sim

@@ -155,7 +155,7 @@ TEST(Summary, HasTheRequiredFields) {
   sim.add_observer(&counter);
   testing::run_for(sim, 5.0);
   const RunSummary r = summarize(sim, 0.5, "duration", counter.counts());
-  const auto j = nlohmann::json::parse(summary_json(r));
+  const nlohmann::json j = summary_to_json(r);
   EXPECT_DOUBLE_EQ(j.at("sim_time_s").get<double>(), 5.0);
   EXPECT_DOUBLE_EQ(j.at("real_time_factor").get<double>(), 10.0);
   EXPECT_EQ(j.at("steps").get<int>(), 200);
