@@ -31,6 +31,9 @@ for fuzzer in "${fuzzers[@]}"; do
     for f in worlds/*.yaml worlds/*.csv tests/mission/data/*.yaml; do
       cp "$f" "$corpus/$(basename "$(dirname "$f")")-$(basename "$f")"
     done
+    # Leading `--set key=value` lines are overrides applied to the scenario below them.
+    { printf -- '--set mission.execution=standard\n--set seed=7\n--set mission.locations.random=12\n'
+      cat worlds/clv_lake.yaml; } >"$corpus/set-clv_lake.yaml"
   elif [[ "$fuzzer" == trace_reader_fuzzer ]]; then
     max_len=16384
     cp tests/render/data/small.trace "$corpus/small.trace"
