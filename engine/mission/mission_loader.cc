@@ -341,6 +341,7 @@ void read_battery_keys(LayeredMap& m, BatteryOverride& b) {
   opt("noise", world::battery_noise_bounds(), b.noise);
   opt("low_fraction", world::fraction_bounds(), b.low_fraction);
   opt("critical_fraction", world::fraction_bounds(), b.critical_fraction);
+  b.where = m.get("critical_fraction").defined() ? m.get("critical_fraction").where() : m.where();
   if (b.low_fraction && b.critical_fraction && *b.critical_fraction > *b.low_fraction) {
     m.sink().error(m.get("critical_fraction").where(),
                    m.child("critical_fraction") + " (" + format_number(*b.critical_fraction) +
@@ -396,6 +397,7 @@ void read_incidents(const LayeredValue& v, const world::ScenarioSpec& s, Diagnos
     LayeredMap pm(p, sink, "mission.incidents.battery_pullout");
     if (pm.ok()) {
       ms.pullout.enabled = true;
+      ms.pullout.where = pm.where();
       ms.pullout.swap_time_s =
           pm.number("swap_time_s", world::time_bounds(), ms.pullout.swap_time_s);
       ms.pullout.station = pm.optional_string("station", "");
@@ -436,6 +438,7 @@ void read_incidents(const LayeredValue& v, const world::ScenarioSpec& s, Diagnos
                        Bounds::at_least(2, world::kMaxCount)
                            .hint_below("one boat alone inside needs no interrupt (thesis 5.4.2)"),
                        da.boats_inside);
+      da.count = dm.int_value("count", world::count_bounds(0), 0);
       if (area) {
         da.area = *area;
         std::vector<std::string> known;

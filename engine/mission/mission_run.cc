@@ -203,7 +203,13 @@ void MissionRun::check_finished_runs() {
     const bool completed = status == spn::InstanceStatus::kCompleted;
     record_plan_status(run,
                        completed ? sim::PlanRunStatus::kCompleted : sim::PlanRunStatus::kAborted);
-    if (index == kMainRun && completed && !completed_at_s_) completed_at_s_ = sim_.time_s();
+    // A plan that ends after a boat ran flat with locations left (clv_standard's `all_paths_done`
+    // fires once the stranded token has left `execute`) did not do its job: the run ends
+    // `stranded`, not completed.
+    const bool did_its_job = stranded_.empty() || progress() >= 1.0;
+    if (index == kMainRun && completed && did_its_job && !completed_at_s_) {
+      completed_at_s_ = sim_.time_s();
+    }
     for (int b = 0; b < boat_count(); ++b) {
       if (boat_mission(BoatIndex{b}).recharge_run == index) release_deferred(BoatIndex{b});
     }

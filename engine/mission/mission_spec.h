@@ -63,16 +63,22 @@ struct PulloutSpec {
   int count = 0;
   double window_start = 0.0, window_end = 0.0;
   bool at_progress = false;
+  SourceLocation where;  // of incidents.battery_pullout
 };
 
 // Battery settings a scenario gives over the boat model's (docs/mission-format.md, `battery`).
 struct BatteryOverride {
   std::optional<double> capacity, units_per_m, interval_s, noise, low_fraction, critical_fraction;
+  SourceLocation where;  // of critical_fraction when given, else of the battery mapping
 };
 
 struct DangerousAreaSpec {
   std::string area;      // a world area (kind dangerous)
   int boats_inside = 2;  // the operator steps in when this many boats are inside at once
+  // At most this many interventions per run (0: every time the area is crowded). The thesis'
+  // incident happens once a run (Table 5.3's factor is how many boats are inside then, 806); with
+  // count 1 the area is not watched once that incident is over, in both execution models.
+  int count = 0;
 };
 
 struct StationSpec {

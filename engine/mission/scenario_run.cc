@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "engine/mission/battery_reserve.h"
 #include "engine/sim/scenario_setup.h"
 #include "engine/world/sim_limits.h"
 
@@ -61,8 +62,14 @@ void ScenarioRun::build(const RunOverrides& o) {
   }
   std::vector<std::shared_ptr<const model::BoatModel>> models = sim::load_boat_models(s);
   if (scenario_->mission) apply_battery_overrides(*scenario_->mission, s, models);
-  sim_ = std::make_unique<sim::Simulation>(s, std::move(models));
-  if (scenario_->mission) mission_ = std::make_unique<MissionRun>(*sim_, *scenario_);
+  sim_ = std::make_unique<sim::Simulation>(s, models);
+  if (scenario_->mission) {
+    mission_ = std::make_unique<MissionRun>(*sim_, *scenario_);
+    for (Diagnostic& d :
+         check_battery_reserve(*scenario_->mission, s, models, mission_->planner())) {
+      s.warnings.push_back(std::move(d));
+    }
+  }
 }
 
 bool ScenarioRun::finished() const {

@@ -372,14 +372,17 @@ bool SimulatedOperator::pull_out(Pullout& p) {
 
 bool SimulatedOperator::handle_pullouts() {
   schedule_due_pullouts();
-  bool acted = false;
   for (Pullout& p : pullouts_) {
     if (p.handled || !due(p.seen_s)) continue;
     // A boat whose tour is done is not pulled out: it waits, holding station (docs).
     if (control_.locations_left(p.boat) == 0) continue;
-    acted = pull_out(p) || acted;
+    // One pull-out per round: the interrupt models pass the station through the run's one global
+    // `recharge_station`, which the recharge sub-mission reads when the boat's token arrives.
+    // Several boats going critical at the same tick (identical batteries) would otherwise all go
+    // to the station of the last one set (the caller lets the runtime process this one first).
+    if (pull_out(p)) return true;
   }
-  return acted;
+  return false;
 }
 
 bool SimulatedOperator::handle_danger() {
@@ -389,8 +392,12 @@ bool SimulatedOperator::handle_danger() {
   for (BoatIndex b : inside_) {
     if (control_.boat_moving(b)) moving_inside.push_back(b);
   }
+  // With dangerous_area.count, a new incident only while fewer have been handled (an ongoing
+  // interrupt-model traversal still takes the boats that enter it).
+  const bool more_allowed =
+      spec_.dangerous_area->count == 0 || danger_count_ < spec_.dangerous_area->count;
   const bool crowded = static_cast<int>(inside_.size()) >= spec_.dangerous_area->boats_inside &&
-                       moving_inside.size() >= 2;
+                       moving_inside.size() >= 2 && more_allowed;
   if (is_standard(spec_.execution)) {
     if (traverse_run_ || !crowded || !control_.run_active(kMainRun)) return false;
     std::vector<BoatIndex> boats(inside_.begin(), inside_.end());

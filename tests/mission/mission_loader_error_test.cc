@@ -105,6 +105,12 @@ TEST_F(MissionLoaderError, DangerousAreaNeedsTwoBoats) {
       << e;
 }
 
+TEST_F(MissionLoaderError, DangerousAreaCountIsACount) {
+  const std::string e = errors(
+      plan() + "  incidents:\n    dangerous_area: {area: reeds, boats_inside: 2, count: -1}\n");
+  EXPECT_NE(e.find(at(13, 59) + "mission.incidents.dangerous_area.count"), std::string::npos) << e;
+}
+
 TEST_F(MissionLoaderError, UnknownRechargeStation) {
   const std::string e = errors(plan() + "  incidents:\n    battery_pullout: {station: pier}\n");
   EXPECT_NE(e.find("mission.incidents.battery_pullout: unknown recharge station 'pier'"),

@@ -123,7 +123,13 @@ TEST(MissionModels, StandardDangerousAreaResumesWhenAtMostOneBoatIsInside) {
   run.add_observer(&watch);
   const sim::EndReason end = run.run_to_end();
   const MissionStats s = run.mission()->stats();
-  ASSERT_EQ(end.text(), "plan_completed") << "ended at " << run.simulation().time_s() << " s";
+  // On this seed alpha then orbits a waypoint until its battery is empty (a controller orbit, see
+  // DISABLED_StandardDangerousAreaVisitsEveryLocation below): the run ends stranded with 7 of 9
+  // visited. It used to report plan_completed, a mission-layer bug fixed with notes/tables.md.
+  // (Seeds 1 and 2 complete but restart once with 2 boats inside: not analysed, notes/tables.md.)
+  ASSERT_EQ(end.text().rfind("stranded: alpha", 0), 0U)
+      << end.text() << " at " << run.simulation().time_s() << " s";
+  EXPECT_FALSE(run.mission()->plan_completed());
   EXPECT_GE(s.danger_incidents, 1);
   ASSERT_EQ(s.inside_at_intervention.size(), static_cast<std::size_t>(s.danger_incidents));
   EXPECT_GE(s.inside_at_intervention.front(), 2);
@@ -173,8 +179,11 @@ TEST(MissionModels, BoatsWaitingAfterAnAbortHoldStation) {
   EXPECT_LT(worst_drift_m, 15.0) << "a waiting boat drifted " << worst_drift_m << " m";
 }
 
-// Known bug (notes/baseline.md): on strait_danger_standard the restarted plan completes with 7 of
-// the 9 locations visited. Not found yet; enable this test when it is fixed.
+// Known bug (notes/tables.md): on strait_danger_standard's own seed 5, alpha orbits its waypoint
+// (219, 30) at ~2 m/s and 4-5 m radius, never within the 3 m arrival radius, from 135 s until its
+// battery is empty at 1045 s: a path-controller orbit (the boat-control issue), so 7 of the 9
+// locations are visited. (The run used to report plan_completed then; it now ends `stranded`.)
+// Enable this test when the controller closes on such a waypoint.
 TEST(MissionModels, DISABLED_StandardDangerousAreaVisitsEveryLocation) {
   ScenarioRun run(data_path("strait_danger_standard.yaml"));
   run.run_to_end();

@@ -1,9 +1,10 @@
 // Issue 4, test 2: clv_interrupts with a battery pull-out on the physics. Only the low boat leaves
 // for the dock; while it is away and recharging the other boats keep visiting their locations; it
-// comes back and finishes its own.
+// comes back and finishes its own. Boats going critical at the same tick each go to their own dock.
 #include <gtest/gtest.h>
 
 #include "tests/mission/mission_test_util.h"
+#include "tests/support/temp_dir.h"
 
 namespace flotilla::mission {
 namespace {
@@ -80,6 +81,49 @@ TEST(MissionPullout, OnlyTheLowBoatLeavesAndTheOthersKeepVisiting) {
     EXPECT_EQ(visited[static_cast<std::size_t>(b)], allocated[static_cast<std::size_t>(b)])
         << sim.boat_name(b);
   }
+}
+
+}  // namespace
+}  // namespace flotilla::mission
+
+namespace flotilla::mission {
+namespace {
+
+// Two boats whose batteries go critical at the same tick (critical level 99.95%: at the first
+// interval), each 40 m from its own dock at opposite corners, each with a location of its own: each
+// goes to its own nearest dock. (Before the fix, both went to the station set last: the interrupt
+// plans pass it through the run's one global `recharge_station`.)
+TEST(MissionPullout, BoatsCriticalAtTheSameTickGoToTheirOwnNearestDock) {
+  test_support::TempDir dir("flotilla-pullout");
+  const std::string root = FLOTILLA_SOURCE_DIR;
+  const std::string model = root + "/models/airboat/airboat.urdf";
+  std::string text =
+      "format: flotilla-scenario/1\n"
+      "world:\n"
+      "  water: [[0, 0], [240, 0], [240, 240], [0, 240]]\n"
+      "  recharge_stations: [{name: sw, position: [20, 20]}, {name: ne, position: [220, 220]}]\n"
+      "  locations: [[60, 60], [180, 180]]\n"
+      "boats: [{name: a, model: ";
+  text += model;
+  text += ", position: [60, 20]},\n        {name: b, model: ";
+  text += model;
+  text += ", position: [180, 220], yaw_deg: 180}]\n";
+  text += "sim: {fidelity: planar, duration_s: 80}\n";
+  text += "mission:\n  plan: ";
+  text += root;
+  text += "/plans/clv_interrupts.yaml\n";
+  text +=
+      "  battery: {capacity: 1000, units_per_m: 1, critical_fraction: 0.9995, low_fraction: "
+      "0.9995}\n";
+  text += "  incidents: {battery_pullout: {swap_time_s: 100}}\n";
+  ScenarioRun run(dir.write("s.yaml", text));
+  sim::Simulation& sim = run.simulation();
+  while (!run.finished()) run.step();
+  const Vec2 a = sim.kinematics(sim.boat_index("a")).position_m.head<2>();
+  const Vec2 b = sim.kinematics(sim.boat_index("b")).position_m.head<2>();
+  EXPECT_LT((a - Vec2(20, 20)).norm(), 10.0) << "a at " << a.transpose();
+  EXPECT_LT((b - Vec2(220, 220)).norm(), 10.0) << "b at " << b.transpose();
+  EXPECT_EQ(run.mission()->stats().pullouts_begun, 2);
 }
 
 }  // namespace
