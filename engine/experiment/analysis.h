@@ -1,5 +1,6 @@
 // The statistics of an experiment's runs, per configuration: for each gain the thesis' per-seed
-// gain over the seeds where both conditions completed, its mean and SEM, the means of the metric
+// gain over the configuration's usable seeds (every condition completed, and `keep` holds; spare
+// seeds stand in for the others, in order), its mean and SEM, the means of the metric
 // per condition, Welch and paired t-tests and the significance rule; for each mean its value.
 // Runs that did not complete are counted and listed, never scored.
 #pragma once
@@ -30,6 +31,10 @@ struct MeanResult {
 
 struct ConfigResult {
   std::string id;
+  // The seeds scored (the first `repetitions` usable ones, in seed order), and the seeds before
+  // the last of them that were not usable and so were re-drawn (with why, "3: std stranded: ...").
+  std::vector<long long> seeds;
+  std::vector<std::string> redrawn;
   std::vector<GainResult> gains;  // as ExperimentSpec::gains
   std::vector<MeanResult> means;  // as ExperimentSpec::means
   // The value of a gain or mean by name (nullopt when unknown or without data).

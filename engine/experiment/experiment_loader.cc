@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <map>
 #include <set>
 
@@ -186,6 +187,39 @@ class Loader {
     return std::nullopt;
   }
 
+  void read_keep(const YamlValue& v, ExperimentSpec& e) {
+    if (!v.defined()) return;
+    MapReader m(v, sink_, "keep");
+    if (!m.ok()) return;
+    e.keep_metric = m.required_string("metric").value_or("");
+    metrics_.push_back({e.keep_metric, m.get("metric")});
+    const YamlValue fv = m.required("equals_level_of");
+    if (auto f = fv.defined() ? fv.as_string(sink_, "keep.equals_level_of") : std::nullopt) {
+      std::vector<std::string> names;
+      for (std::size_t i = 0; i < e.factors.size(); ++i) {
+        if (e.factors[i].name == *f) e.keep_factor = i;
+        names.push_back(e.factors[i].name);
+      }
+      if (!e.keep_factor) {
+        sink_.error(fv.where(), "unknown factor '" + *f + "' in keep.equals_level_of",
+                    did_you_mean(*f, names, "factors"));
+      } else {
+        for (const Level& l : e.factors[*e.keep_factor].levels) {
+          char* end = nullptr;
+          std::strtod(l.name.c_str(), &end);
+          if (l.name.empty() || *end != '\0') {
+            sink_.error(fv.where(),
+                        "keep.equals_level_of: level '" + l.name + "' of factor '" + *f +
+                            "' is not a number",
+                        "the kept runs' metric must equal the level's number");
+            break;
+          }
+        }
+      }
+    }
+    m.finish();
+  }
+
   void read_gains_and_means(MapReader& root, ExperimentSpec& e, std::set<std::string>& quantities) {
     for (const YamlValue& item : list(root.get("gains"), "gains", false)) {
       MapReader m(item, sink_, "gain");
@@ -353,6 +387,8 @@ ExperimentSpec load_experiment_text(const std::string& text, const std::string& 
   e.repetitions = static_cast<int>(m.optional_int("repetitions", Bounds::in(1, 100000), 10));
   if (repetitions > 0) e.repetitions = repetitions;
   e.first_seed = m.optional_int("first_seed", Bounds::at_least(0, 1e15), 1);
+  e.spare_seeds = static_cast<int>(m.optional_int("spare_seeds", Bounds::in(0, 100000), 0));
+  loader.read_keep(m.get("keep"), e);
   std::set<std::string> quantities;
   loader.read_gains_and_means(m, e, quantities);
   loader.check_metrics(numeric_metric_names());
@@ -391,6 +427,7 @@ ExperimentSpec load_experiment_text(const std::string& text, const std::string& 
   }
   sink.throw_if_errors();
   loader.fingerprint().add(std::to_string(e.repetitions));
+  loader.fingerprint().add(std::to_string(e.spare_seeds));
   e.fingerprint = loader.fingerprint().hex();
   return e;
 }

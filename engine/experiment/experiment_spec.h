@@ -77,6 +77,16 @@ struct ExperimentSpec {
   std::vector<Condition> conditions;
   int repetitions = 10;
   long long first_seed = 1;
+  // Seeds after the repetitions' (first_seed + repetitions, ...) that stand in, in order, for a
+  // seed of a configuration whose runs are not all usable: a run that did not complete (the thesis
+  // reports completed runs), or one failing `keep`. They always run (a static job list, so shards,
+  // MPI and resume are unchanged); only the first `repetitions` usable seeds are scored.
+  int spare_seeds = 0;
+  // keep: {metric, equals_level_of}: a seed is usable only when, in every condition, `metric`
+  // equals the number the configuration's level of that factor is named (Table 5.3: first_inside ==
+  // k).
+  std::string keep_metric;
+  std::optional<std::size_t> keep_factor;
   std::vector<GainSpec> gains;
   std::vector<MeanSpec> means;
   std::string thesis_table;   // e.g. "5.1"; empty: no comparison

@@ -11,7 +11,7 @@ std::vector<Job> all_jobs(const ExperimentSpec& e) {
   std::vector<Job> jobs;
   for (std::size_t c = 0; c < e.configurations.size(); ++c) {
     for (std::size_t k = 0; k < e.conditions.size(); ++k) {
-      for (int r = 0; r < e.repetitions; ++r) {
+      for (int r = 0; r < e.repetitions + e.spare_seeds; ++r) {
         Job j;
         j.index = jobs.size();
         j.configuration = c;

@@ -1,4 +1,5 @@
-// The jobs of an experiment: one per configuration x condition x seed, numbered in report order
+// The jobs of an experiment: one per configuration x condition x seed (the repetitions' seeds,
+// then the spare seeds), numbered in report order
 // (configuration, then condition, then seed), what each one runs (scenario + overrides + seed),
 // and which of them a shard K/N takes.
 #pragma once

@@ -124,6 +124,24 @@ std::vector<CheckResult> shape_checks(const ExperimentSpec& e, const Analysis& a
     c.detail = std::to_string(a.completed) + " of " + std::to_string(a.jobs) + " runs";
     out.push_back(c);
   }
+  if (e.spare_seeds > 0 || e.keep_factor) {
+    CheckResult c{"every configuration has ", true, ""};
+    c.text += std::to_string(e.repetitions);
+    c.text += " usable seeds";
+    std::string short_of;
+    for (const ConfigResult& cr : a.configs) {
+      if (cr.seeds.size() < static_cast<std::size_t>(e.repetitions)) {
+        c.passed = false;
+        short_of += " ";
+        short_of += cr.id;
+        short_of += " (";
+        short_of += std::to_string(cr.seeds.size());
+        short_of += ")";
+      }
+    }
+    c.detail = c.passed ? "all" : "short:" + short_of;
+    out.push_back(c);
+  }
   const ThesisTable t = thesis_of(e);
   if (!t.cells.empty()) {
     CheckResult c{"every gain the thesis prints has our sign and significance", false, ""};
@@ -301,7 +319,19 @@ void write_report(const std::string& dir, const ExperimentSpec& e, const std::ve
   md += "Runs: " + std::to_string(a.runs) + " of " + std::to_string(a.jobs) + " jobs, " +
         std::to_string(a.completed) + " completed; " + std::to_string(e.repetitions) +
         " seeds per configuration and condition (" + std::to_string(e.first_seed) + ".." +
-        std::to_string(e.first_seed + e.repetitions - 1) + "), paired across conditions.\n\n";
+        std::to_string(e.first_seed + e.repetitions - 1) + "), paired across conditions";
+  if (e.spare_seeds > 0) {
+    std::size_t redrawn = 0;
+    for (const ConfigResult& cr : a.configs) redrawn += cr.redrawn.size();
+    md += "; ";
+    md += std::to_string(e.spare_seeds);
+    md += " spare seeds (";
+    md += std::to_string(e.first_seed + e.repetitions);
+    md += "..) stand in for unusable ones: ";
+    md += std::to_string(redrawn);
+    md += " re-drawn (see \"Re-drawn seeds\")";
+  }
+  md += ".\n\n";
   md += "## " + (e.thesis_table.empty() ? std::string("Results") : "Table " + e.thesis_table) +
         ": thesis / ours / difference\n\n";
   md +=
@@ -372,6 +402,43 @@ void write_report(const std::string& dir, const ExperimentSpec& e, const std::ve
   for (const CheckResult& c : shape_checks(e, a)) {
     md += std::string("- **") + (c.passed ? "PASS" : "FAIL") + "** " + c.text + ": " + c.detail +
           "\n";
+  }
+  if (e.spare_seeds > 0 || e.keep_factor) {
+    md += "\n## Re-drawn seeds\n\n";
+    md += "A seed is usable when the runs of every condition completed";
+    if (e.keep_factor) {
+      md += " and their " + e.keep_metric + " equals the configuration's " +
+            e.factors[*e.keep_factor].name;
+    }
+    md += "; the first ";
+    md += std::to_string(e.repetitions);
+    md +=
+        " usable seeds are scored, spare seeds standing in for the others.\n\n"
+        "| configuration | seeds scored | re-drawn |\n|---|---|---|\n";
+    for (const ConfigResult& cr : a.configs) {
+      std::string scored;
+      for (long long s : cr.seeds) {
+        if (!scored.empty()) scored += " ";
+        scored += std::to_string(s);
+      }
+      std::string why;
+      for (const std::string& r : cr.redrawn) {
+        if (!why.empty()) why += "; ";
+        why += r;
+      }
+      md += "| ";
+      md += cr.id;
+      md += " | ";
+      md += scored;
+      md += " | ";
+      md += std::to_string(cr.redrawn.size());
+      if (!why.empty()) {
+        md += " (";
+        md += why;
+        md += ")";
+      }
+      md += " |\n";
+    }
   }
   md += "\n## Runs that did not complete (left out of the statistics)\n\n";
   if (a.not_completed.empty()) md += "None.\n";

@@ -22,6 +22,9 @@ constexpr std::array<const char*, 11> kMissionFigures{
 std::vector<std::string> build_columns() {
   std::vector<std::string> c{"exit_status", "end_reason", "plan_completed"};
   for (const char* f : kMissionFigures) c.emplace_back(f);
+  // Boats inside the dangerous area at the operator's first intervention (empty: none), for
+  // Table 5.3's "exactly k inside" rule (experiment `keep`, docs/experiments.md).
+  c.emplace_back("first_inside");
   for (const char* a : kClickActions) c.push_back(std::string("clicks_") + a);
   c.emplace_back("distance_m");  // summed over the boats
   c.emplace_back("idle_s");      // summed over the boats
@@ -132,6 +135,12 @@ RunRow row_from_summary(const std::string& config, const std::string& condition,
     } else if (c == "plan_completed") {
       cell = mission.contains("plan_completed") ? json_cell(mission["plan_completed"]) : "false";
       if (exit_status != 0) cell = "false";  // an interrupted or failed run does not count
+    } else if (c == "first_inside") {
+      if (mission.contains("inside_at_intervention") &&
+          mission["inside_at_intervention"].is_array() &&
+          !mission["inside_at_intervention"].empty()) {
+        cell = json_cell(mission["inside_at_intervention"].front());
+      }
     } else if (c.starts_with("clicks_")) {
       if (mission.contains("clicks_by_action")) {
         const auto& by = mission["clicks_by_action"];
