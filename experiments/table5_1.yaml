@@ -29,6 +29,9 @@ conditions:
     set: {mission.plan: ../plans/clv_interrupts.yaml, mission.execution: interrupt}
 repetitions: 10
 first_seed: 1
+# Re-drawing (docs/experiments.md): the thesis reports completed runs; a seed whose runs do not all
+# complete is replaced by the next spare seed, and the report says how many were.
+spare_seeds: 5
 gains:
   - {name: time, metric: completion_time_s, standard: std, interrupt: int}
   - {name: clicks, metric: operator_clicks, standard: std, interrupt: int}

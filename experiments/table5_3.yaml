@@ -2,8 +2,8 @@
 # are inside at once; the interrupt plan (Fig. 5.4a/b: one boat at a time inside, the others carry
 # on) against the standard plan (abort, traverse one at a time until at most one is left inside,
 # restart with the locations left). 8 configurations x 2 conditions x 10 seeds.
-# The base scenarios (experiments/scenarios/danger_b*.yaml: the area and the locations beyond it)
-# come with the mission-layer half of issue 10.
+# The base scenarios (experiments/scenarios/danger_b*.yaml): a dangerous channel across the lake
+# with 5 of the locations inside it.
 format: flotilla-experiment/1
 name: table5_3
 description: "Thesis Table 5.3: CLV and traverse dangerous area."
@@ -28,6 +28,13 @@ conditions:
     set: {mission.plan: ../plans/clv_dangerous_area.yaml, mission.execution: interrupt}
 repetitions: 10
 first_seed: 1
+# The thesis keeps "only situations where at least two boats are simultaneously inside" (808) and
+# varies how many (806): a seed counts only when, in both conditions, the operator's first (and
+# only: dangerous_area.count 1) intervention found exactly the level's number of boats inside.
+# Others are re-drawn from the spare seeds (docs/experiments.md); 3 boats all inside at once is
+# the rarest case, hence the many spare seeds.
+spare_seeds: 15
+keep: {metric: first_inside, equals_level_of: boats_inside}
 gains:
   - {name: time, metric: completion_time_s, standard: std, interrupt: int}
   - {name: clicks, metric: operator_clicks, standard: std, interrupt: int}

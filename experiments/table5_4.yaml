@@ -40,6 +40,9 @@ conditions:
           mission.execution: interrupt_reassign}
 repetitions: 10
 first_seed: 1
+# Re-drawing (docs/experiments.md): the thesis reports completed runs; a seed whose runs do not all
+# complete is replaced by the next spare seed, and the report says how many were.
+spare_seeds: 3
 gains:
   - {name: simple_time, metric: completion_time_s, standard: std, interrupt: int}
   - {name: simple_clicks, metric: operator_clicks, standard: std, interrupt: int}
