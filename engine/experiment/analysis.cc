@@ -67,7 +67,8 @@ Analysis analyze(const ExperimentSpec& e, const std::vector<Job>& jobs, const Ru
   Analysis a;
   a.jobs = jobs.size();
   // rows[config][seed][condition]: the completed run or null; why[...]: the end reason otherwise.
-  const auto seeds = static_cast<std::size_t>(e.repetitions + e.spare_seeds);
+  const auto seeds =
+      static_cast<std::size_t>(e.repetitions) + static_cast<std::size_t>(e.spare_seeds);
   const auto reps = static_cast<std::size_t>(e.repetitions);
   std::vector<std::vector<std::vector<const RunRow*>>> rows(
       e.configurations.size(),

@@ -27,7 +27,7 @@ void write_text(const std::string& path, const std::string& text) {
 Manifest manifest_of(const ExperimentSpec& e) {
   return {e.path, e.fingerprint, e.repetitions,
           e.configurations.size() * e.conditions.size() *
-              static_cast<std::size_t>(e.repetitions + e.spare_seeds)};
+              (static_cast<std::size_t>(e.repetitions) + static_cast<std::size_t>(e.spare_seeds))};
 }
 
 void write_manifest(const std::string& dir, const Manifest& m) {
