@@ -2,6 +2,7 @@
 // around '='), text, comments and declarations; <graphics>/<toolspecific> are skipped.
 #include <algorithm>
 #include <cctype>
+#include <initializer_list>
 #include <map>
 #include <memory>
 
@@ -209,17 +210,49 @@ std::optional<int> number_in(const XmlElement& parent, const char* child, int fa
   return std::stoi(s);
 }
 
-void collect(const XmlElement& e, std::vector<const XmlElement*>& places,
-             std::vector<const XmlElement*>& transitions, std::vector<const XmlElement*>& arcs) {
+// Elements of symmetric and high-level nets: a clear refusal instead of a wrong P/T reading.
+bool is_coloured_element(const std::string& name) {
+  return name == "type" || name == "hlinitialMarking" || name == "hlinscription" ||
+         name == "condition" || name == "declaration" || name == "declarations";
+}
+
+// Every child of `e` must be one of `allowed` (graphics and tool data are always allowed).
+void check_children(const XmlElement& e, std::initializer_list<const char*> allowed,
+                    const std::string& path, DiagnosticSink& sink) {
   for (const auto& c : e.children) {
-    if (c->name == "place")
+    if (c->name == "graphics" || c->name == "toolspecific") continue;
+    bool ok = false;
+    for (const char* a : allowed) ok = ok || c->name == a;
+    if (ok) continue;
+    if (is_coloured_element(c->name)) {
+      sink.error({path, c->line, c->column},
+                 "<" + c->name +
+                     "> belongs to a coloured (high-level) net: only P/T nets can "
+                     "be imported");
+    } else {
+      sink.error({path, c->line, c->column},
+                 "unknown PNML element <" + c->name + "> in <" + e.name + ">");
+    }
+  }
+}
+
+void collect(const XmlElement& e, std::vector<const XmlElement*>& places,
+             std::vector<const XmlElement*>& transitions, std::vector<const XmlElement*>& arcs,
+             const std::string& path, DiagnosticSink& sink) {
+  check_children(e, {"name", "page", "place", "transition", "arc"}, path, sink);
+  for (const auto& c : e.children) {
+    if (c->name == "place") {
+      check_children(*c, {"name", "initialMarking"}, path, sink);
       places.push_back(c.get());
-    else if (c->name == "transition")
+    } else if (c->name == "transition") {
+      check_children(*c, {"name"}, path, sink);
       transitions.push_back(c.get());
-    else if (c->name == "arc")
+    } else if (c->name == "arc") {
+      check_children(*c, {"name", "inscription"}, path, sink);
       arcs.push_back(c.get());
-    else if (c->name == "page")
-      collect(*c, places, transitions, arcs);
+    } else if (c->name == "page") {
+      collect(*c, places, transitions, arcs, path, sink);
+    }
   }
 }
 
@@ -238,22 +271,34 @@ std::optional<PtNet> import_pnml(const std::string& text, const std::string& pat
   }
   auto type = net->attrs.find("type");
   if (type == net->attrs.end() || type->second.find("ptnet") == std::string::npos) {
-    sink.error({path, net->line, net->column}, "only P/T nets (type ...ptnet) can be imported");
+    const std::string found = type == net->attrs.end() ? "none" : "'" + type->second + "'";
+    sink.error({path, net->line, net->column},
+               "net type " + found +
+                   " is not a P/T net: only P/T nets (type ...ptnet) can be "
+                   "imported (coloured nets cannot)");
     return std::nullopt;
   }
   PtNet out;
   out.name = net->attrs.count("id") ? net->attrs.at("id") : "";
   std::vector<const XmlElement*> places, transitions, arcs;
-  collect(*net, places, transitions, arcs);
+  collect(*net, places, transitions, arcs, path, sink);
   std::map<std::string, int> place_index, transition_index;
   for (const XmlElement* p : places) {
     const std::string id = p->attrs.count("id") ? p->attrs.at("id") : "";
+    if (id.empty() || place_index.count(id)) {
+      sink.error({path, p->line, p->column}, id.empty() ? std::string("<place> needs an id")
+                                                        : "duplicate place id '" + id + "'");
+    }
     place_index[id] = static_cast<int>(out.places.size());
     out.places.push_back(id);
     out.initial.push_back(number_in(*p, "initialMarking", 0, path, sink).value_or(0));
   }
   for (const XmlElement* t : transitions) {
     const std::string id = t->attrs.count("id") ? t->attrs.at("id") : "";
+    if (id.empty() || place_index.count(id) || transition_index.count(id)) {
+      sink.error({path, t->line, t->column}, id.empty() ? std::string("<transition> needs an id")
+                                                        : "duplicate node id '" + id + "'");
+    }
     transition_index[id] = static_cast<int>(out.transitions.size());
     out.transitions.push_back(PtTransition{id, {}, {}});
   }

@@ -1,166 +1,290 @@
-// Explicit-state reachability of P/T nets: breadth-first over markings (hashed), then Tarjan's SCCs
-// for liveness. Markings are dense vectors of token counts.
+// Explicit-state reachability of P/T nets: breadth-first over packed markings (the store is the
+// queue), enabling kept incrementally from one expanded marking to the next (only the places whose
+// bits differ are looked at), optional stubborn sets; then Liveness by bottom SCCs when needed.
 #include <algorithm>
-#include <map>
-#include <unordered_map>
+#include <bit>
+#include <limits>
+#include <memory>
 
+#include "engine/spn/pt_compiled_net.h"
+#include "engine/spn/pt_liveness.h"
+#include "engine/spn/pt_marking_layout.h"
 #include "engine/spn/pt_net.h"
+#include "engine/spn/pt_state_store.h"
+#include "engine/spn/pt_stubborn.h"
 
 namespace flotilla::spn {
 namespace {
 
-struct MarkingHash {
-  std::size_t operator()(const std::vector<int>& m) const {
-    std::uint64_t h = 1469598103934665603ULL;
-    for (int v : m) {
-      h ^= static_cast<std::uint64_t>(static_cast<std::uint32_t>(v));
-      h *= 1099511628211ULL;
-    }
-    return static_cast<std::size_t>(h);
+constexpr int kMaxPlaceBits = 31;  // token counts are ints
+
+class Explorer {
+ public:
+  Explorer(const PtNet& net, const PtSearchOptions& options)
+      : net_(compile_pt_net(net)), options_(options), stubborn_(net_) {
+    std::vector<int> bits;
+    for (int v : net_.initial) bits.push_back(PtMarkingLayout::bits_for(v));
+    layout_ = std::make_unique<PtMarkingLayout>(bits);
+    store_ = std::make_unique<PtStateStore>(layout_->bytes(), layout_->words());
+    const auto np = static_cast<std::size_t>(net_.places);
+    m_.assign(np, 0);
+    unsatisfied_.assign(static_cast<std::size_t>(net_.transitions), 0);
+    enabled_.assign(bit_words(), 0);
+    fired_.assign(bit_words(), 0);
+    stable_.assign(np, 1);
   }
+
+  PtAnalysis run() {
+    PtAnalysis r;
+    r.reduced = options_.stubborn;
+    for (int v : net_.initial) max_in_place_ = std::max(max_in_place_, v);
+    std::vector<std::uint64_t> init(static_cast<std::size_t>(layout_->words()));
+    layout_->pack(net_.initial.data(), init.data());
+    store_->insert(init.data());
+    const std::uint64_t cap = std::min(options_.max_states, PtStateStore::kMaxStates);
+    reset_incremental();
+    bool complete = true;
+    std::uint64_t s = 0;
+    while (s < store_->size()) {
+      if ((s & 1023) == 0) {
+        if (options_.stop && options_.stop->requested()) {
+          r.interrupted = true;
+          complete = false;
+          break;
+        }
+        if ((s & 0xFFFF) == 0 && options_.progress) {
+          options_.progress({store_->size(), s, edges_, store_->bytes()});
+        }
+      }
+      const Expansion e = expand(s, cap);
+      if (e == Expansion::kRepacked) continue;  // expand s again in the wider layout
+      if (e == Expansion::kTooManyTokens) {
+        complete = false;
+        break;
+      }
+      if (e == Expansion::kHitMaxStates) complete = false;
+      ++s;
+    }
+    r.complete = complete;
+    r.states = store_->size();
+    r.edges = edges_;
+    r.max_tokens_in_place = max_in_place_;
+    r.max_tokens_per_marking = max_total_;
+    r.deadlock = deadlock_;
+    r.one_safe = max_in_place_ <= 1;
+    r.stable_marking = std::any_of(stable_.begin(), stable_.end(), [](char f) { return f != 0; });
+    r.quasi_live = true;
+    for (int t = 0; t < net_.transitions; ++t) r.quasi_live = r.quasi_live && test(fired_, t);
+    r.state_bytes = layout_->bytes();
+    r.store_bytes = store_->bytes();
+    r.repacks = repacks_;
+    if (net_.transitions > 0 && (r.deadlock || !r.quasi_live)) {
+      r.live = false;  // a deadlock is a bottom SCC enabling nothing; a dead transition is dead
+      r.live_known = !r.reduced && (r.deadlock || r.complete);
+    } else if (r.complete && !r.reduced && options_.liveness) {
+      const auto live =
+          live_by_bottom_sccs(net_, *layout_, *store_, options_.stop, &r.liveness_bytes);
+      r.live_known = live.has_value();
+      r.live = live.value_or(false);
+      r.interrupted = r.interrupted || !live;
+    }
+    return r;
+  }
+
+ private:
+  enum class Expansion { kDone, kHitMaxStates, kRepacked, kTooManyTokens };
+
+  std::size_t bit_words() const { return (static_cast<std::size_t>(net_.transitions) + 63) / 64; }
+  static bool test(const std::vector<std::uint64_t>& b, int i) {
+    return ((b[static_cast<std::size_t>(i) >> 6] >> (i & 63)) & 1) != 0;
+  }
+
+  // Back to the all-zero marking, from which the next expanded marking is a diff like any other.
+  void reset_incremental() {
+    std::fill(m_.begin(), m_.end(), 0);
+    std::fill(enabled_.begin(), enabled_.end(), 0);
+    for (int t = 0; t < net_.transitions; ++t) {
+      const auto n = net_.pre[static_cast<std::size_t>(t)].size();
+      unsatisfied_[static_cast<std::size_t>(t)] = static_cast<int>(n);
+      if (n == 0) enabled_[static_cast<std::size_t>(t) >> 6] |= std::uint64_t{1} << (t & 63);
+    }
+    total_ = 0;
+    previous_.assign(static_cast<std::size_t>(layout_->words()), 0);
+    current_.assign(previous_.size(), 0);
+    next_.assign(previous_.size(), 0);
+  }
+
+  // Place p goes from m_[p] to v: the transitions that consume from p may change enabling.
+  void update_place(int p, int v) {
+    const auto pi = static_cast<std::size_t>(p);
+    const int old = m_[pi];
+    for (auto [t, w] : net_.consumers[pi]) {
+      const bool was = old >= w;
+      const bool now = v >= w;
+      if (was == now) continue;
+      const auto ti = static_cast<std::size_t>(t);
+      unsatisfied_[ti] += was ? 1 : -1;
+      const std::uint64_t bit = std::uint64_t{1} << (t & 63);
+      if (unsatisfied_[ti] == 0) {
+        enabled_[ti >> 6] |= bit;
+      } else {
+        enabled_[ti >> 6] &= ~bit;
+      }
+    }
+    total_ += v - old;
+    m_[pi] = v;
+    max_in_place_ = std::max(max_in_place_, v);
+    if (v != net_.initial[pi]) stable_[pi] = 0;
+  }
+
+  // Brings m_, enabling and the statistics from previous_ to current_ (both packed).
+  void apply_diff() {
+    for (int i = 0; i < layout_->words(); ++i) {
+      std::uint64_t x =
+          previous_[static_cast<std::size_t>(i)] ^ current_[static_cast<std::size_t>(i)];
+      while (x != 0) {
+        const int p = layout_->place_at_bit(i, std::countr_zero(x));
+        const PtMarkingLayout::Field& f = layout_->field(p);
+        x &= ~(f.mask << f.shift);
+        update_place(p, layout_->get(current_.data(), p));
+      }
+    }
+    max_total_ = std::max(max_total_, total_);
+  }
+
+  Expansion expand(std::uint64_t s, std::uint64_t cap) {
+    store_->load(s, current_.data());
+    apply_diff();
+    previous_.swap(current_);  // previous_ is now this state's marking
+    std::uint64_t edges_here = 0;
+    bool hit_max = false;
+    transitions_.clear();
+    for (std::size_t i = 0; i < enabled_.size(); ++i) {
+      std::uint64_t x = enabled_[i];
+      fired_[i] |= x;
+      while (x != 0) {
+        transitions_.push_back(static_cast<int>(i * 64) + std::countr_zero(x));
+        x &= x - 1;
+      }
+    }
+    if (transitions_.empty()) {
+      deadlock_ = true;
+      return Expansion::kDone;
+    }
+    const std::vector<int>& fire =
+        options_.stubborn ? stubborn_.choose(m_.data(), transitions_) : transitions_;
+    for (int t : fire) {
+      next_ = previous_;
+      for (auto [p, d] : net_.delta[static_cast<std::size_t>(t)]) {
+        const std::int64_t v = std::int64_t{m_[static_cast<std::size_t>(p)]} + d;
+        if (static_cast<std::uint64_t>(v) > layout_->max_value(p)) {
+          return widen(p, v) ? Expansion::kRepacked : Expansion::kTooManyTokens;
+        }
+        layout_->set(next_.data(), p, static_cast<int>(v));
+      }
+      if (store_->size() >= cap) {
+        if (store_->find(next_.data()) < 0) {
+          hit_max = true;
+          continue;
+        }
+      } else {
+        store_->insert(next_.data());
+      }
+      ++edges_here;
+    }
+    edges_ += edges_here;
+    return hit_max ? Expansion::kHitMaxStates : Expansion::kDone;
+  }
+
+  // Place p needs `v` tokens: give it more bits and re-pack every stored marking (state numbers
+  // stay, so the breadth-first order goes on). False past kMaxPlaceBits.
+  bool widen(int p, std::int64_t v) {
+    if (v > std::numeric_limits<int>::max()) return false;
+    std::vector<int> bits = layout_->bits();
+    const auto pi = static_cast<std::size_t>(p);
+    bits[pi] = std::min(kMaxPlaceBits, PtMarkingLayout::bits_for(static_cast<int>(v)) + 1);
+    auto layout = std::make_unique<PtMarkingLayout>(bits);
+    auto store = std::make_unique<PtStateStore>(layout->bytes(), layout->words());
+    std::vector<std::uint64_t> old_words(static_cast<std::size_t>(layout_->words()));
+    std::vector<std::uint64_t> new_words(static_cast<std::size_t>(layout->words()));
+    std::vector<int> marking(m_.size());
+    for (std::uint64_t i = 0; i < store_->size(); ++i) {
+      store_->load(i, old_words.data());
+      layout_->unpack(old_words.data(), marking.data());
+      layout->pack(marking.data(), new_words.data());
+      store->insert(new_words.data());
+    }
+    layout_ = std::move(layout);
+    store_ = std::move(store);
+    ++repacks_;
+    reset_incremental();  // the statistics stay; enabling restarts from the zero marking
+    return true;
+  }
+
+  PtCompiledNet net_;
+  PtSearchOptions options_;
+  PtStubbornSets stubborn_;
+  std::unique_ptr<PtMarkingLayout> layout_;
+  std::unique_ptr<PtStateStore> store_;
+  std::vector<std::uint64_t> previous_, current_, next_;
+  std::vector<int> m_, unsatisfied_, transitions_;
+  std::vector<std::uint64_t> enabled_, fired_;
+  std::vector<char> stable_;
+  int total_ = 0;
+  int max_in_place_ = 0;
+  int max_total_ = 0;
+  bool deadlock_ = false;
+  std::uint64_t edges_ = 0;
+  int repacks_ = 0;
 };
-
-// Pre and post of a transition merged per place (several arcs between one pair add up).
-struct DenseTransition {
-  std::vector<std::pair<int, int>> pre;    // (place, weight)
-  std::vector<std::pair<int, int>> delta;  // (place, post - pre), non-zero only
-};
-
-std::vector<DenseTransition> densify(const PtNet& net) {
-  std::vector<DenseTransition> out;
-  for (const PtTransition& t : net.transitions) {
-    std::map<int, int> pre, delta;
-    for (const PtArc& a : t.pre) {
-      pre[a.place] += a.weight;
-      delta[a.place] -= a.weight;
-    }
-    for (const PtArc& a : t.post) delta[a.place] += a.weight;
-    DenseTransition d;
-    d.pre.assign(pre.begin(), pre.end());
-    for (auto [p, v] : delta) {
-      if (v != 0) d.delta.emplace_back(p, v);
-    }
-    out.push_back(std::move(d));
-  }
-  return out;
-}
-
-bool enabled(const DenseTransition& t, const std::vector<int>& m) {
-  for (auto [p, w] : t.pre) {
-    if (m[static_cast<std::size_t>(p)] < w) return false;
-  }
-  return true;
-}
 
 }  // namespace
 
-PtAnalysis analyse(const PtNet& net, std::uint64_t max_states) {
-  PtAnalysis r;
-  const auto dense = densify(net);
-  const std::size_t nt = dense.size();
-  std::vector<std::vector<int>> markings{net.initial};
-  std::unordered_map<std::vector<int>, std::uint32_t, MarkingHash> index{{net.initial, 0}};
-  std::vector<std::vector<std::uint32_t>> succ;  // successor states per state
-  std::vector<std::vector<char>> fires_here;     // transitions enabled per state (for liveness)
-  std::vector<char> fired(nt, 0);
-  std::vector<char> stable(net.places.size(), 1);
-  bool complete = true;
-  for (std::size_t s = 0; s < markings.size(); ++s) {
-    const std::vector<int> m = markings[s];
-    int total = 0;
-    for (std::size_t p = 0; p < m.size(); ++p) {
-      r.max_tokens_in_place = std::max(r.max_tokens_in_place, m[p]);
-      total += m[p];
-      if (m[p] != net.initial[p]) stable[p] = 0;
-    }
-    r.max_tokens_per_marking = std::max(r.max_tokens_per_marking, total);
-    succ.emplace_back();
-    fires_here.emplace_back(nt, 0);
-    bool any = false;
-    for (std::size_t t = 0; t < nt; ++t) {
-      if (!enabled(dense[t], m)) continue;
-      any = true;
-      fired[t] = 1;
-      fires_here[s][t] = 1;
-      ++r.edges;
-      std::vector<int> next = m;
-      for (auto [p, d] : dense[t].delta) next[static_cast<std::size_t>(p)] += d;
-      auto [it, fresh] = index.emplace(next, static_cast<std::uint32_t>(markings.size()));
-      if (fresh) {
-        if (markings.size() >= max_states) {
-          complete = false;
-          index.erase(it);
-          continue;
-        }
-        markings.push_back(std::move(next));
-      }
-      succ[s].push_back(it->second);
-    }
-    if (!any) r.deadlock = true;
-  }
-  r.complete = complete;
-  r.states = markings.size();
-  r.one_safe = r.max_tokens_in_place <= 1;
-  r.quasi_live = std::all_of(fired.begin(), fired.end(), [](char f) { return f != 0; });
-  r.stable_marking = std::any_of(stable.begin(), stable.end(), [](char f) { return f != 0; });
+PtAnalysis analyse(const PtNet& net, const PtSearchOptions& options) {
+  return Explorer(net, options).run();
+}
 
-  // Liveness: every bottom strongly connected component enables every transition (iterative
-  // Tarjan over the reachability graph).
-  const std::size_t n = markings.size();
-  std::vector<std::int64_t> low(n, -1), num(n, -1);
-  std::vector<std::uint32_t> comp(n, 0), stack;
-  std::vector<char> on_stack(n, 0);
-  std::uint32_t n_comp = 0;
-  std::int64_t counter = 0;
-  std::vector<std::pair<std::uint32_t, std::size_t>> call;
-  for (std::uint32_t root = 0; root < n; ++root) {
-    if (num[root] >= 0) continue;
-    call.emplace_back(root, 0);
-    while (!call.empty()) {
-      auto& [v, i] = call.back();
-      if (i == 0 && num[v] < 0) {
-        num[v] = low[v] = counter++;
-        stack.push_back(v);
-        on_stack[v] = 1;
-      }
-      if (i < succ[v].size()) {
-        const std::uint32_t w = succ[v][i++];
-        if (num[w] < 0) {
-          call.emplace_back(w, 0);
-        } else if (on_stack[w]) {
-          low[v] = std::min(low[v], num[w]);
-        }
-        continue;
-      }
-      if (low[v] == num[v]) {
-        for (;;) {
-          const std::uint32_t w = stack.back();
-          stack.pop_back();
-          on_stack[w] = 0;
-          comp[w] = n_comp;
-          if (w == v) break;
-        }
-        ++n_comp;
-      }
-      const std::uint32_t done = v;
-      call.pop_back();
-      if (!call.empty()) low[call.back().first] = std::min(low[call.back().first], low[done]);
-    }
+PtAnalysis analyse(const PtNet& net, std::uint64_t max_states) {
+  PtSearchOptions options;
+  options.max_states = max_states;
+  return analyse(net, options);
+}
+
+PtContestAnswers contest_answers(const PtAnalysis& a) {
+  auto known = [](bool value) { return value ? PtVerdict::kTrue : PtVerdict::kFalse; };
+  PtContestAnswers c;
+  if (a.reduced) {
+    // Only the deadlock verdict survives the reduction.
+    c.deadlock =
+        a.deadlock ? PtVerdict::kTrue : (a.complete ? PtVerdict::kFalse : PtVerdict::kUnknown);
+    return c;
   }
-  std::vector<char> bottom(n_comp, 1);
-  std::vector<std::vector<char>> covers(n_comp, std::vector<char>(nt, 0));
-  for (std::uint32_t v = 0; v < n; ++v) {
-    for (std::uint32_t w : succ[v]) {
-      if (comp[w] != comp[v]) bottom[comp[v]] = 0;
-    }
-    for (std::size_t t = 0; t < nt; ++t) covers[comp[v]][t] |= fires_here[v][t];
+  if (a.complete) {
+    c.deadlock = known(a.deadlock);
+    c.one_safe = known(a.one_safe);
+    c.quasi_liveness = known(a.quasi_live);
+    c.stable_marking = known(a.stable_marking);
+  } else {
+    // Only what a part of the state space can prove: a witness that was found.
+    if (a.deadlock) c.deadlock = PtVerdict::kTrue;
+    if (!a.one_safe) c.one_safe = PtVerdict::kFalse;
+    if (a.quasi_live) c.quasi_liveness = PtVerdict::kTrue;
+    if (!a.stable_marking) c.stable_marking = PtVerdict::kFalse;
   }
-  r.live = complete;
-  for (std::uint32_t c = 0; c < n_comp; ++c) {
-    if (!bottom[c]) continue;
-    for (std::size_t t = 0; t < nt; ++t) r.live = r.live && covers[c][t];
+  if (a.live_known) c.liveness = known(a.live);
+  return c;
+}
+
+const char* verdict_name(PtVerdict v) {
+  switch (v) {
+    case PtVerdict::kTrue:
+      return "TRUE";
+    case PtVerdict::kFalse:
+      return "FALSE";
+    case PtVerdict::kUnknown:
+      break;
   }
-  return r;
+  return "UNKNOWN";
 }
 
 }  // namespace flotilla::spn

@@ -2,6 +2,7 @@
 // reachability analysis must give the contest's reference answers. Skips when ../shared is missing.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <sstream>
 
@@ -11,7 +12,12 @@
 namespace flotilla::spn {
 namespace {
 
-const std::string kDir = std::string(FLOTILLA_SHARED_DIR) + "/data/pnml";
+// ../shared next to the source tree; FLOTILLA_SHARED_DIR in the environment overrides it (a git
+// worktree elsewhere).
+const std::string kDir =
+    std::string(std::getenv("FLOTILLA_SHARED_DIR") ? std::getenv("FLOTILLA_SHARED_DIR")
+                                                   : FLOTILLA_SHARED_DIR) +
+    "/data/pnml";
 
 std::vector<std::string> split(const std::string& line) {
   std::vector<std::string> out;
@@ -117,7 +123,8 @@ TEST(Pnml, ErrorsHaveFileLineAndColumn) {
   DiagnosticSink sink3;
   EXPECT_FALSE(import_pnml("<pnml><net type='colored'/></pnml>", "v.pnml", sink3));
   EXPECT_EQ(sink3.diagnostics().at(0).format(),
-            "v.pnml:1:7: error: only P/T nets (type ...ptnet) can be imported");
+            "v.pnml:1:7: error: net type 'colored' is not a P/T net: only P/T nets (type ...ptnet) "
+            "can be imported (coloured nets cannot)");
 }
 
 TEST(Pnml, ReadArcsAndWeights) {
