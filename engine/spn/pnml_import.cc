@@ -216,31 +216,37 @@ bool is_coloured_element(const std::string& name) {
          name == "condition" || name == "declaration" || name == "declarations";
 }
 
-// Every child of `e` must be one of `allowed` (graphics and tool data are always allowed).
-void check_children(const XmlElement& e, std::initializer_list<const char*> allowed,
-                    const std::string& path, DiagnosticSink& sink) {
-  for (const auto& c : e.children) {
-    if (c->name == "graphics" || c->name == "toolspecific") continue;
-    bool ok = false;
-    for (const char* a : allowed) ok = ok || c->name == a;
-    if (ok) continue;
-    if (is_coloured_element(c->name)) {
-      sink.error({path, c->line, c->column},
-                 "<" + c->name +
-                     "> belongs to a coloured (high-level) net: only P/T nets can "
-                     "be imported");
-    } else {
-      sink.error({path, c->line, c->column},
-                 "unknown PNML element <" + c->name + "> in <" + e.name + ">");
-    }
+// `c`, a child of `e`, must be one of `allowed` (graphics and tool data are always allowed).
+bool check_child(const XmlElement& e, const XmlElement& c,
+                 std::initializer_list<const char*> allowed, const std::string& path,
+                 DiagnosticSink& sink) {
+  if (c.name == "graphics" || c.name == "toolspecific") return true;
+  for (const char* a : allowed) {
+    if (c.name == a) return true;
   }
+  if (is_coloured_element(c.name)) {
+    sink.error({path, c.line, c.column},
+               "<" + c.name +
+                   "> belongs to a coloured (high-level) net: only P/T nets can be "
+                   "imported");
+  } else {
+    sink.error({path, c.line, c.column},
+               "unknown PNML element <" + c.name + "> in <" + e.name + ">");
+  }
+  return false;
 }
 
+void check_children(const XmlElement& e, std::initializer_list<const char*> allowed,
+                    const std::string& path, DiagnosticSink& sink) {
+  for (const auto& c : e.children) check_child(e, *c, allowed, path, sink);
+}
+
+// Places, transitions and arcs of `e` and its pages, checked in document order.
 void collect(const XmlElement& e, std::vector<const XmlElement*>& places,
              std::vector<const XmlElement*>& transitions, std::vector<const XmlElement*>& arcs,
              const std::string& path, DiagnosticSink& sink) {
-  check_children(e, {"name", "page", "place", "transition", "arc"}, path, sink);
   for (const auto& c : e.children) {
+    if (!check_child(e, *c, {"name", "page", "place", "transition", "arc"}, path, sink)) continue;
     if (c->name == "place") {
       check_children(*c, {"name", "initialMarking"}, path, sink);
       places.push_back(c.get());

@@ -16,7 +16,8 @@
 namespace flotilla::spn {
 namespace {
 
-constexpr int kMaxPlaceBits = 31;  // token counts are ints
+constexpr int kMaxPlaceBits = 31;           // token counts are ints
+constexpr std::uint64_t kBatchStates = 64;  // states expanded before their successors are looked up
 
 class Explorer {
  public:
@@ -45,25 +46,26 @@ class Explorer {
     reset_incremental();
     bool complete = true;
     std::uint64_t s = 0;
+    std::uint64_t next_progress = 0;
     while (s < store_->size()) {
-      if ((s & 1023) == 0) {
-        if (options_.stop && options_.stop->requested()) {
-          r.interrupted = true;
-          complete = false;
-          break;
-        }
-        if ((s & 0xFFFF) == 0 && options_.progress) {
-          options_.progress({store_->size(), s, edges_, store_->bytes()});
-        }
+      if (options_.stop && options_.stop->requested()) {
+        r.interrupted = true;
+        complete = false;
+        break;
       }
-      const Expansion e = expand(s, cap);
-      if (e == Expansion::kRepacked) continue;  // expand s again in the wider layout
+      if (s >= next_progress && options_.progress) {
+        options_.progress({store_->size(), s, edges_, store_->bytes()});
+        next_progress = s + 0x10000;
+      }
+      const std::uint64_t end = std::min(s + kBatchStates, store_->size());
+      const Expansion e = expand(s, end, cap);
+      if (e == Expansion::kRepacked) continue;  // expand the batch again in the wider layout
       if (e == Expansion::kTooManyTokens) {
         complete = false;
         break;
       }
       if (e == Expansion::kHitMaxStates) complete = false;
-      ++s;
+      s = end;
     }
     r.complete = complete;
     r.states = store_->size();
@@ -111,7 +113,6 @@ class Explorer {
     total_ = 0;
     previous_.assign(static_cast<std::size_t>(layout_->words()), 0);
     current_.assign(previous_.size(), 0);
-    next_.assign(previous_.size(), 0);
   }
 
   // Place p goes from m_[p] to v: the transitions that consume from p may change enabling.
@@ -152,47 +153,60 @@ class Explorer {
     max_total_ = std::max(max_total_, total_);
   }
 
-  Expansion expand(std::uint64_t s, std::uint64_t cap) {
-    store_->load(s, current_.data());
-    apply_diff();
-    previous_.swap(current_);  // previous_ is now this state's marking
-    std::uint64_t edges_here = 0;
-    bool hit_max = false;
-    transitions_.clear();
-    for (std::size_t i = 0; i < enabled_.size(); ++i) {
-      std::uint64_t x = enabled_[i];
-      fired_[i] |= x;
-      while (x != 0) {
-        transitions_.push_back(static_cast<int>(i * 64) + std::countr_zero(x));
-        x &= x - 1;
-      }
-    }
-    if (transitions_.empty()) {
-      deadlock_ = true;
-      return Expansion::kDone;
-    }
-    const std::vector<int>& fire =
-        options_.stubborn ? stubborn_.choose(m_.data(), transitions_) : transitions_;
-    for (int t : fire) {
-      next_ = previous_;
-      for (auto [p, d] : net_.delta[static_cast<std::size_t>(t)]) {
-        const std::int64_t v = std::int64_t{m_[static_cast<std::size_t>(p)]} + d;
-        if (static_cast<std::uint64_t>(v) > layout_->max_value(p)) {
-          return widen(p, v) ? Expansion::kRepacked : Expansion::kTooManyTokens;
+  // Expands states [first, last): their successors are made and hashed first, state after
+  // state (enabling is incremental from one to the next), so that the hash-table look-ups of the
+  // whole batch overlap; then they are looked up and inserted in the order a one-at-a-time search
+  // would insert them (the same state numbers).
+  Expansion expand(std::uint64_t first, std::uint64_t last, std::uint64_t cap) {
+    const auto words = static_cast<std::size_t>(layout_->words());
+    batch_.clear();
+    hashes_.clear();
+    for (std::uint64_t s = first; s < last; ++s) {
+      store_->load(s, current_.data());
+      apply_diff();
+      previous_.swap(current_);  // previous_ is now this state's marking
+      transitions_.clear();
+      for (std::size_t i = 0; i < enabled_.size(); ++i) {
+        std::uint64_t x = enabled_[i];
+        fired_[i] |= x;
+        while (x != 0) {
+          transitions_.push_back(static_cast<int>(i * 64) + std::countr_zero(x));
+          x &= x - 1;
         }
-        layout_->set(next_.data(), p, static_cast<int>(v));
       }
+      if (transitions_.empty()) deadlock_ = true;
+      const std::vector<int>& fire = options_.stubborn && !transitions_.empty()
+                                         ? stubborn_.choose(m_.data(), transitions_)
+                                         : transitions_;
+      for (int t : fire) {
+        const std::size_t at = batch_.size();
+        batch_.insert(batch_.end(), previous_.begin(), previous_.end());
+        std::uint64_t* next = batch_.data() + at;
+        for (auto [p, d] : net_.delta[static_cast<std::size_t>(t)]) {
+          const std::int64_t v = std::int64_t{m_[static_cast<std::size_t>(p)]} + d;
+          if (static_cast<std::uint64_t>(v) > layout_->max_value(p)) {
+            return widen(p, v) ? Expansion::kRepacked : Expansion::kTooManyTokens;
+          }
+          layout_->set(next, p, static_cast<int>(v));
+        }
+        hashes_.push_back(PtStateStore::hash(next, layout_->words()));
+        store_->prefetch_slot(hashes_.back());
+      }
+    }
+    for (std::uint64_t h : hashes_) store_->prefetch_candidate(h);
+    bool hit_max = false;
+    for (std::size_t k = 0; k < hashes_.size(); ++k) {
+      const std::uint64_t* next = batch_.data() + k * words;
       if (store_->size() >= cap) {
-        if (store_->find(next_.data()) < 0) {
+        if (store_->find(next) < 0) {
           hit_max = true;
           continue;
         }
       } else {
-        store_->insert(next_.data());
+        store_->insert(next, hashes_[k]);
       }
-      ++edges_here;
+      ++edges_;
     }
-    edges_ += edges_here;
     return hit_max ? Expansion::kHitMaxStates : Expansion::kDone;
   }
 
@@ -226,13 +240,13 @@ class Explorer {
   PtStubbornSets stubborn_;
   std::unique_ptr<PtMarkingLayout> layout_;
   std::unique_ptr<PtStateStore> store_;
-  std::vector<std::uint64_t> previous_, current_, next_;
+  std::vector<std::uint64_t> previous_, current_, batch_, hashes_;
   std::vector<int> m_, unsatisfied_, transitions_;
   std::vector<std::uint64_t> enabled_, fired_;
   std::vector<char> stable_;
-  int total_ = 0;
+  std::int64_t total_ = 0;
   int max_in_place_ = 0;
-  int max_total_ = 0;
+  std::int64_t max_total_ = 0;
   bool deadlock_ = false;
   std::uint64_t edges_ = 0;
   int repacks_ = 0;

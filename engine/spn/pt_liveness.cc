@@ -27,8 +27,8 @@ std::optional<bool> live_by_bottom_sccs(const PtCompiledNet& net, const PtMarkin
   Bits on_stack(n), exits(n);  // exits: an edge to a finished component leaves this state
   std::vector<std::uint32_t> stack;
   struct Frame {
-    std::uint32_t v;
-    std::uint32_t next_t;
+    std::uint32_t v = 0;
+    std::uint32_t next_t = 0;
   };
   std::vector<Frame> call;
   std::vector<std::uint64_t> words(static_cast<std::size_t>(layout.words()));

@@ -58,19 +58,19 @@ struct PtSearchOptions {
 };
 
 struct PtAnalysis {
-  bool complete = false;           // every reachable marking was stored and expanded
-  bool interrupted = false;        // the stop flag ended the search (or the liveness pass)
-  bool reduced = false;            // a stubborn-set search (states and edges of the reduced graph)
-  std::uint64_t states = 0;        // reachable markings (stored ones when not complete)
-  std::uint64_t edges = 0;         // (m, t, m') edges of the reachability graph
-  int max_tokens_in_place = 0;     // max m(p)
-  int max_tokens_per_marking = 0;  // max sum of m(p)
-  bool deadlock = false;           // some reachable marking enables nothing
-  bool quasi_live = false;         // every transition fires somewhere
-  bool live = false;               // every bottom SCC enables every transition
-  bool live_known = false;         // `live` was decided (not skipped or interrupted)
-  bool one_safe = false;           // every place <= 1 everywhere
-  bool stable_marking = false;     // some place keeps its initial count everywhere
+  bool complete = false;        // every reachable marking was stored and expanded
+  bool interrupted = false;     // the stop flag ended the search (or the liveness pass)
+  bool reduced = false;         // a stubborn-set search (states and edges of the reduced graph)
+  std::uint64_t states = 0;     // reachable markings (stored ones when not complete)
+  std::uint64_t edges = 0;      // (m, t, m') edges of the reachability graph
+  int max_tokens_in_place = 0;  // max m(p)
+  std::int64_t max_tokens_per_marking = 0;  // max sum of m(p)
+  bool deadlock = false;                    // some reachable marking enables nothing
+  bool quasi_live = false;                  // every transition fires somewhere
+  bool live = false;                        // every bottom SCC enables every transition
+  bool live_known = false;                  // `live` was decided (not skipped or interrupted)
+  bool one_safe = false;                    // every place <= 1 everywhere
+  bool stable_marking = false;              // some place keeps its initial count everywhere
   // The state store: packed bytes per marking, memory held at the end, times the markings were
   // re-packed because a place outgrew its bits, memory of the liveness pass.
   int state_bytes = 0;

@@ -1,5 +1,8 @@
 // The set of reached markings of an explicit state-space search: packed markings (a fixed number
-// of bytes each) in chunks, indexed by an open-addressing hash table of 32-bit state numbers.
+// of bytes each) in chunks, indexed by an open-addressing hash table (linear probing) of 32-bit
+// slots. A table of 2^c slots holds states numbered below 2^c, so a slot keeps the state number + 1
+// in its low c bits and 32 - c bits of the marking's hash above them: most probes that would
+// compare against another marking (a cache miss into the chunks) are settled by those bits.
 // States keep the number they were inserted with, so the store is also the breadth-first queue.
 #pragma once
 
@@ -36,32 +39,52 @@ class PtStateStore {
 
   // The state's number and whether it is new (copied in). Call only while size() < kMaxStates.
   std::pair<std::uint32_t, bool> insert(const std::uint64_t* w) {
+    return insert(w, hash(w, words_));
+  }
+  // The same with the hash (hash(w, words())) computed already.
+  std::pair<std::uint32_t, bool> insert(const std::uint64_t* w, std::uint64_t h) {
     if ((size_ + 1) * 4 > capacity() * 3) grow();
-    const std::uint64_t h = hash(w, words_);
+    const std::uint32_t tag = tag_of(h);
     std::size_t slot = static_cast<std::size_t>(h) & mask_;
     for (;;) {
       const std::uint32_t s = table_[slot];
       if (s == 0) break;
-      if (std::memcmp(at(s - 1), w, bytes_) == 0) return {s - 1, false};
+      if ((s & tag_mask_) == tag && std::memcmp(at((s & ~tag_mask_) - 1), w, bytes_) == 0) {
+        return {(s & ~tag_mask_) - 1, false};
+      }
       slot = (slot + 1) & mask_;
     }
     const auto index = static_cast<std::uint32_t>(size_);
     if ((size_ & (kChunkStates - 1)) == 0) {
-      chunks_.push_back(std::make_unique<unsigned char[]>(kChunkStates * bytes_));
+      chunks_.push_back(std::make_unique_for_overwrite<unsigned char[]>(kChunkStates * bytes_));
     }
     std::memcpy(at(index), w, bytes_);
-    table_[slot] = index + 1;
+    table_[slot] = tag | (index + 1);
     ++size_;
     return {index, true};
   }
 
+  // Hints for a batch of look-ups (memory-level parallelism: a state's successors are hashed
+  // first, then their table slots fetched, then the markings those slots name, then looked up).
+  void prefetch_slot(std::uint64_t h) const {
+    __builtin_prefetch(&table_[static_cast<std::size_t>(h) & mask_]);
+  }
+  void prefetch_candidate(std::uint64_t h) const {
+    const std::uint32_t s = table_[static_cast<std::size_t>(h) & mask_];
+    if (s != 0 && (s & tag_mask_) == tag_of(h)) __builtin_prefetch(at((s & ~tag_mask_) - 1));
+  }
+
   // The state's number, or -1 when it is not stored.
   std::int64_t find(const std::uint64_t* w) const {
-    std::size_t slot = static_cast<std::size_t>(hash(w, words_)) & mask_;
+    const std::uint64_t h = hash(w, words_);
+    const std::uint32_t tag = tag_of(h);
+    std::size_t slot = static_cast<std::size_t>(h) & mask_;
     for (;;) {
       const std::uint32_t s = table_[slot];
       if (s == 0) return -1;
-      if (std::memcmp(at(s - 1), w, bytes_) == 0) return s - 1;
+      if ((s & tag_mask_) == tag && std::memcmp(at((s & ~tag_mask_) - 1), w, bytes_) == 0) {
+        return (s & ~tag_mask_) - 1;
+      }
       slot = (slot + 1) & mask_;
     }
   }
@@ -91,12 +114,17 @@ class PtStateStore {
     return chunks_[index >> 16].get() + (index & (kChunkStates - 1)) * bytes_;
   }
   void grow();
+  // The hash bits a slot keeps (the top 32 - c bits of the hash's upper half).
+  std::uint32_t tag_of(std::uint64_t h) const {
+    return static_cast<std::uint32_t>(h >> 32) & tag_mask_;
+  }
 
   std::size_t bytes_;
   int words_;
   std::vector<std::unique_ptr<unsigned char[]>> chunks_;
   std::vector<std::uint32_t> table_;  // state number + 1; 0 = empty
   std::size_t mask_ = 0;
+  std::uint32_t tag_mask_ = 0;  // the slot bits above the state number
   std::uint64_t size_ = 0;
 };
 

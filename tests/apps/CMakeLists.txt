@@ -10,3 +10,9 @@ flotilla_test(cli_error_tests
           ${PROJECT_SOURCE_DIR}/apps/flotilla/command_registry.cc
   DEPS flotilla::world flotilla::embedded flotilla::test_support CLI11::CLI11)
 add_dependencies(cli_error_tests flotilla)  # runs it (tests/support/cli.h)
+
+# `flotilla net analyse|philosophers`: the contest's answers through the CLI, errors, Ctrl-C.
+flotilla_test(cli_net_tests
+  SOURCES cli_net_test.cc
+  DEPS flotilla::spn flotilla::test_support nlohmann_json::nlohmann_json)
+add_dependencies(cli_net_tests flotilla)  # runs it (tests/support/cli.h)

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
+#include <map>
 #include <set>
 
 #include "engine/core/file_io.h"
@@ -202,6 +203,78 @@ TEST(PtGenerators, PhilosophersAreTheContestsNets) {
     EXPECT_EQ(arc_pairs(made), arc_pairs(shipped));
     EXPECT_EQ(made.transitions.size(), shipped.transitions.size());
   }
+}
+
+// The plainest possible search (markings as vectors in a std::map, enabling tested from scratch):
+// a second opinion on the 10 shipped nets that have no reference answers.
+struct NaiveResult {
+  std::uint64_t states = 0, edges = 0;
+  int max_in_place = 0, max_total = 0;
+  bool deadlock = false, quasi_live = false, one_safe = false, stable = false;
+};
+
+NaiveResult naive_search(const PtNet& net) {
+  NaiveResult r;
+  std::map<std::vector<int>, int> seen{{net.initial, 0}};
+  std::vector<std::vector<int>> queue{net.initial};
+  std::vector<char> fired(net.transitions.size(), 0), stable(net.places.size(), 1);
+  for (std::size_t i = 0; i < queue.size(); ++i) {
+    const std::vector<int> m = queue[i];
+    int total = 0;
+    for (std::size_t p = 0; p < m.size(); ++p) {
+      r.max_in_place = std::max(r.max_in_place, m[p]);
+      total += m[p];
+      if (m[p] != net.initial[p]) stable[p] = 0;
+    }
+    r.max_total = std::max(r.max_total, total);
+    bool any = false;
+    for (std::size_t t = 0; t < net.transitions.size(); ++t) {
+      std::vector<int> next = m;
+      bool ok = true;
+      for (const PtArc& a : net.transitions[t].pre)
+        next[static_cast<std::size_t>(a.place)] -= a.weight;
+      for (int v : next) ok = ok && v >= 0;
+      if (!ok) continue;
+      for (const PtArc& a : net.transitions[t].post)
+        next[static_cast<std::size_t>(a.place)] += a.weight;
+      any = true;
+      fired[t] = 1;
+      ++r.edges;
+      if (seen.emplace(next, static_cast<int>(queue.size())).second) queue.push_back(next);
+    }
+    r.deadlock = r.deadlock || !any;
+  }
+  r.states = queue.size();
+  r.one_safe = r.max_in_place <= 1;
+  r.quasi_live = std::all_of(fired.begin(), fired.end(), [](char f) { return f != 0; });
+  r.stable = std::any_of(stable.begin(), stable.end(), [](char f) { return f != 0; });
+  return r;
+}
+
+TEST(PtAnalysis, AgreesWithAPlainSearchOnEveryShippedNet) {
+  if (!std::filesystem::is_directory(kDir)) GTEST_SKIP() << kDir << " is missing (no ../shared)";
+  int nets = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(kDir)) {
+    if (!entry.is_directory()) continue;
+    SCOPED_TRACE(entry.path().filename().string());
+    const auto text = read_file(entry.path().string() + "/model.pnml");
+    ASSERT_TRUE(text);
+    const PtNet net = parse(*text);
+    const NaiveResult want = naive_search(net);
+    const PtAnalysis got = analyse(net);
+    ASSERT_TRUE(got.complete);
+    EXPECT_EQ(got.states, want.states);
+    EXPECT_EQ(got.edges, want.edges);
+    EXPECT_EQ(got.max_tokens_in_place, want.max_in_place);
+    EXPECT_EQ(got.max_tokens_per_marking, want.max_total);
+    EXPECT_EQ(got.deadlock, want.deadlock);
+    EXPECT_EQ(got.quasi_live, want.quasi_live);
+    EXPECT_EQ(got.one_safe, want.one_safe);
+    EXPECT_EQ(got.stable_marking, want.stable);
+    EXPECT_TRUE(got.live_known);
+    ++nets;
+  }
+  EXPECT_EQ(nets, 21);
 }
 
 TEST(PtStubborn, SameDeadlockVerdictAsTheFullSearchOnEveryShippedNet) {

@@ -1,0 +1,66 @@
+// State-space search throughput of P/T nets: the shipped Model Checking Contest nets with more than
+// 50 000 markings and the generated dining philosophers (n = 10 to 16, 3^n markings), each full
+// (with the liveness pass off: the search alone) and with stubborn sets. Counters: states/s,
+// edges/s, bytes/state (the store's memory over the states stored). One iteration per case for the
+// big ones. Run: build/release/bin/ptnet_bench --benchmark_filter=philosophers/12
+#include <benchmark/benchmark.h>
+
+#include <filesystem>
+#include <memory>
+
+#include "engine/core/file_io.h"
+#include "engine/spn/pt_generators.h"
+#include "engine/spn/pt_net.h"
+
+namespace flotilla::spn {
+namespace {
+
+void search(benchmark::State& state, const std::shared_ptr<const PtNet>& net, bool stubborn) {
+  PtSearchOptions o;
+  o.stubborn = stubborn;
+  o.liveness = false;
+  PtAnalysis a;
+  for (auto _ : state) {
+    a = analyse(*net, o);
+    benchmark::DoNotOptimize(a.states);
+  }
+  const auto iterations = static_cast<double>(state.iterations());
+  state.counters["states"] = static_cast<double>(a.states);
+  state.counters["states/s"] =
+      benchmark::Counter(static_cast<double>(a.states) * iterations, benchmark::Counter::kIsRate);
+  state.counters["edges/s"] =
+      benchmark::Counter(static_cast<double>(a.edges) * iterations, benchmark::Counter::kIsRate);
+  state.counters["bytes/state"] = static_cast<double>(a.store_bytes) /
+                                  static_cast<double>(std::max<std::uint64_t>(a.states, 1));
+  state.counters["packed_bytes"] = a.state_bytes;
+  if (!a.complete) state.SkipWithError("incomplete search");
+}
+
+void add(const std::string& name, const std::shared_ptr<const PtNet>& net, int iterations) {
+  for (bool stubborn : {false, true}) {
+    auto* b = benchmark::RegisterBenchmark(
+        (name + (stubborn ? "/stubborn" : "/full")).c_str(),
+        [net, stubborn](benchmark::State& s) { search(s, net, stubborn); });
+    b->Unit(benchmark::kMillisecond)->UseRealTime();
+    if (iterations > 0) b->Iterations(iterations);
+  }
+}
+
+const bool registered = [] {
+  const std::string dir = std::string(FLOTILLA_SHARED_DIR) + "/data/pnml";
+  for (const char* model : {"Philosophers-PT-000010", "RefineWMG-PT-002002"}) {
+    const auto text = read_file(dir + "/" + model + "/model.pnml");
+    if (!text) continue;  // no ../shared: the generated nets only
+    DiagnosticSink sink;
+    auto net = import_pnml(*text, model, sink);
+    if (net) add(model, std::make_shared<const PtNet>(std::move(*net)), 0);
+  }
+  for (int n = 10; n <= 16; ++n) {
+    add("philosophers/" + std::to_string(n), std::make_shared<const PtNet>(dining_philosophers(n)),
+        n >= 12 ? 1 : 0);
+  }
+  return true;
+}();
+
+}  // namespace
+}  // namespace flotilla::spn
