@@ -5,6 +5,7 @@
 // big ones. Run: build/release/bin/ptnet_bench --benchmark_filter=philosophers/12
 #include <benchmark/benchmark.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <memory>
 
@@ -47,7 +48,9 @@ void add(const std::string& name, const std::shared_ptr<const PtNet>& net, int i
 }
 
 const bool registered = [] {
-  const std::string dir = std::string(FLOTILLA_SHARED_DIR) + "/data/pnml";
+  // ../shared next to the source tree, or FLOTILLA_SHARED_DIR from the environment.
+  const char* shared = std::getenv("FLOTILLA_SHARED_DIR");
+  const std::string dir = std::string(shared ? shared : FLOTILLA_SHARED_DIR) + "/data/pnml";
   for (const char* model : {"Philosophers-PT-000010", "RefineWMG-PT-002002"}) {
     const auto text = read_file(dir + "/" + model + "/model.pnml");
     if (!text) continue;  // no ../shared: the generated nets only
