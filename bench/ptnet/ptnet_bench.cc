@@ -22,6 +22,7 @@ void search(benchmark::State& state, const std::shared_ptr<const PtNet>& net, bo
   o.liveness = false;
   PtAnalysis a;
   for (auto _ : state) {
+    (void)_;
     a = analyse(*net, o);
     benchmark::DoNotOptimize(a.states);
   }

@@ -26,7 +26,8 @@ PtNet dining_philosophers(int n) {
   for (int i = 1; i <= n; ++i) catch1.push_back(place("Catch1_" + std::to_string(i), 0));
   for (int i = 1; i <= n; ++i) catch2.push_back(place("Catch2_" + std::to_string(i), 0));
   for (int i = 1; i <= n; ++i) eat.push_back(place("Eat_" + std::to_string(i), 0));
-  auto transition = [&](const std::string& id, std::vector<int> pre, std::vector<int> post) {
+  auto transition = [&](const std::string& id, const std::vector<int>& pre,
+                        const std::vector<int>& post) {
     PtTransition t;
     t.id = id;
     for (int p : pre) t.pre.push_back({p, 1});

@@ -174,6 +174,7 @@ TEST_F(CliNet, CtrlCPrintsWhatWasFoundSoFar) {
   std::vector<std::string> words = {test_support::flotilla_binary(), "net", "analyse", "--progress",
                                     net};
   std::vector<char*> argv;
+  argv.reserve(words.size() + 1);
   for (std::string& w : words) argv.push_back(w.data());
   argv.push_back(nullptr);
   const int out_fd = ::open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
