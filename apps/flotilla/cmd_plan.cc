@@ -1,11 +1,13 @@
 // `flotilla plan validate PLAN...` and `flotilla plan dot PLAN [-o FILE] [--marking PLACE=TOKENS]`:
-// check plan files (errors and warnings with file:line:col) and draw them with Graphviz.
+// check plan files (errors and warnings with file:line:col) and draw them with Graphviz; `plan
+// verify`, `plan export --pnml` and `plan replay` (cmd_plan_verify.cc) verify them.
 #include <fstream>
 #include <iostream>
 #include <map>
 #include <memory>
 #include <sstream>
 
+#include "apps/flotilla/cmd_plan_verify.h"
 #include "apps/flotilla/command_registry.h"
 #include "engine/spn/dot_export.h"
 #include "engine/spn/plan_loader.h"
@@ -131,6 +133,60 @@ CommandRegistration reg(30, [](CLI::App& app) {
                 "tokens to draw: PLACE=TOKEN,... (G = generic, G*3 = three, other names = boats)");
   d->callback([path, output, marks] {
     const int rc = dot(*path, *output, *marks);
+    if (rc != 0) set_exit_code(rc);
+  });
+
+  auto* ver = plan->add_subcommand(
+      "verify", "Explore the plan's state space and check minimal, effective, bounded, ...");
+  auto va = std::make_shared<PlanVerifyArgs>();
+  ver->add_option("PLAN", va->plan, "plan file (YAML)")->required();
+  ver->add_option("--boats", va->options.boats, "team size K (boats boat0..)")
+      ->check(CLI::Range(1, 6))
+      ->capture_default_str();
+  ver->add_option("--locations", va->options.locations,
+                  "locations the operator creates (a variable value: abstracted)")
+      ->check(CLI::Range(1, 1000))
+      ->capture_default_str();
+  ver->add_option("--max-states", va->options.max_states, "stop exploring after N states")
+      ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{100'000'000}))
+      ->capture_default_str();
+  ver->add_option("--token-bound", va->options.token_bound,
+                  "more tokens than this in one place counts as unbounded")
+      ->check(CLI::Range(1, 100000))
+      ->capture_default_str();
+  ver->add_option("--without-event", va->options.without_events,
+                  "an input class the environment never sends (an assumption; repeatable)");
+  ver->add_flag("--json", va->json, "verdicts as JSON");
+  ver->add_option("--out", va->out_dir,
+                  "write PROPERTY.json (replayable) and PROPERTY.dot per failed property here");
+  ver->callback([va] {
+    const int rc = plan_verify(*va);
+    if (rc != 0) set_exit_code(rc);
+  });
+
+  auto* ex = plan->add_subcommand("export", "Write a plan in another format");
+  auto ex_path = std::make_shared<std::string>();
+  auto ex_out = std::make_shared<std::string>();
+  auto ex_pnml = std::make_shared<bool>(false);
+  ex->add_option("PLAN", *ex_path, "plan file (YAML)")->required();
+  ex->add_flag("--pnml", *ex_pnml, "PNML P/T net (ISO/IEC 15909-2), for plans that fit one")
+      ->required();
+  ex->add_option("-o,--output", *ex_out, "output file (default: standard output)");
+  ex->callback([ex_path, ex_out] {
+    const int rc = plan_export_pnml(*ex_path, *ex_out);
+    if (rc != 0) set_exit_code(rc);
+  });
+
+  auto* rp = plan->add_subcommand(
+      "replay", "Replay a counterexample (plan verify --out) on the runtime and check its marking");
+  auto rp_plan = std::make_shared<std::string>();
+  auto rp_trace = std::make_shared<std::string>();
+  auto rp_records = std::make_shared<std::string>();
+  rp->add_option("PLAN", *rp_plan, "plan file (YAML)")->required();
+  rp->add_option("TRACE", *rp_trace, "counterexample file (JSON)")->required();
+  rp->add_option("--records", *rp_records, "write the runtime's records (JSON lines) here");
+  rp->callback([rp_plan, rp_trace, rp_records] {
+    const int rc = plan_replay(*rp_plan, *rp_trace, *rp_records);
     if (rc != 0) set_exit_code(rc);
   });
 });

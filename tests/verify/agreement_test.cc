@@ -1,0 +1,104 @@
+// The runtime and the verifier agree on every reachable step of the shipped plans: each state the
+// verifier reports is the state a fresh runtime reaches by replaying its path (by post() and
+// run_pending() alone, no snapshot/restore), distinct states are distinct runtime states, every
+// edge fires the transitions the runtime fires for that event and leads where the runtime goes,
+// and in every state the cascade has run to quiescence (no transition without input events is
+// enabled, by Runtime::is_enabled).
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include "engine/verify/state_key.h"
+#include "tests/verify/verify_test_util.h"
+
+namespace flotilla::verify::testing {
+namespace {
+
+std::vector<std::pair<int, int>> firings(const spn::Runtime& rt) {
+  std::vector<std::pair<int, int>> out;
+  for (const spn::Record& r : rt.records()) {
+    if (r.kind == spn::RecordKind::kFiring) out.emplace_back(r.plan, r.element);
+  }
+  return out;
+}
+
+void check_agreement(const std::string& plan, int boats) {
+  SCOPED_TRACE(plan + ", " + std::to_string(boats) + " boats");
+  VerifyOptions o;
+  o.boats = boats;
+  const StateSpace space = explore(load(plan), o);
+  ASSERT_TRUE(space.complete);
+  const spn::PlanLibrary& lib = *space.library;
+
+  // The runtime in every state, reached by replaying the BFS path step by step.
+  std::vector<std::string> keys(space.nodes.size());
+  std::vector<spn::Runtime> at;
+  at.reserve(space.nodes.size());
+  at.push_back(make_runtime(space.library, o));
+  for (std::size_t n = 1; n < space.nodes.size(); ++n) {
+    const StateNode& sn = space.nodes[n];
+    spn::Runtime rt = at[static_cast<std::size_t>(sn.parent)];
+    apply_step(rt, space.nodes[static_cast<std::size_t>(sn.parent)]
+                       .edges[static_cast<std::size_t>(sn.parent_edge)]
+                       .step);
+    at.push_back(std::move(rt));
+  }
+  std::set<std::string> distinct;
+  for (std::size_t n = 0; n < space.nodes.size(); ++n) {
+    const spn::RuntimeState state = at[n].snapshot();
+    keys[n] = canonical_key(state);
+    distinct.insert(keys[n]);
+    for (const spn::InstanceState& s : state.instances) {
+      if (s.status != spn::InstanceStatus::kRunning) continue;
+      const spn::PlanModel& pm = lib.plans[static_cast<std::size_t>(s.plan)];
+      for (std::size_t t = 0; t < pm.transitions.size(); ++t) {
+        if (!pm.transitions[t].inputs.empty()) continue;
+        EXPECT_FALSE(at[n].is_enabled(s.id, static_cast<int>(t)))
+            << "state " << n << ": urgent transition " << pm.name << "/" << pm.transitions[t].name
+            << " enabled after the cascade";
+      }
+    }
+  }
+  EXPECT_EQ(distinct.size(), space.nodes.size()) << "two verifier states are one runtime state";
+
+  std::size_t edges = 0;
+  for (std::size_t n = 0; n < space.nodes.size(); ++n) {
+    for (const Edge& e : space.nodes[n].edges) {
+      spn::Runtime rt = at[n];
+      rt.clear_records();
+      apply_step(rt, e.step);
+      ASSERT_EQ(firings(rt), e.facts.fired)
+          << "state " << n << ": " << describe_step(lib, at[n].snapshot(), e.step);
+      ASSERT_EQ(canonical_key(rt.snapshot()), keys[static_cast<std::size_t>(e.target)])
+          << "state " << n << ": " << describe_step(lib, at[n].snapshot(), e.step);
+      ++edges;
+    }
+  }
+  EXPECT_EQ(edges, space.edge_count);
+}
+
+TEST(RuntimeVerifierAgreement, ClvStandard) {
+  check_agreement("plans/clv_standard.yaml", 2);
+}
+TEST(RuntimeVerifierAgreement, ClvInterrupts) {
+  check_agreement("plans/clv_interrupts.yaml", 1);
+}
+TEST(RuntimeVerifierAgreement, ClvInterruptsReassign) {
+  check_agreement("plans/clv_interrupts_reassign.yaml", 1);
+}
+TEST(RuntimeVerifierAgreement, ClvDangerousArea) {
+  check_agreement("plans/clv_dangerous_area.yaml", 2);
+}
+TEST(RuntimeVerifierAgreement, ConnectStationKeep) {
+  check_agreement("plans/connect_station_keep.yaml", 2);
+}
+TEST(RuntimeVerifierAgreement, SubMissionPlans) {
+  for (const char* p :
+       {"plans/assemble.yaml", "plans/recharge.yaml", "plans/station_relocate.yaml",
+        "plans/traverse_area_standalone.yaml", "plans/traverse_dangerous_area.yaml"}) {
+    check_agreement(p, 2);
+  }
+}
+
+}  // namespace
+}  // namespace flotilla::verify::testing
