@@ -144,8 +144,7 @@ std::vector<EnvironmentStep> environment_steps(const spn::PlanLibrary& library,
         for (const auto& proxies : proxy_choices) {
           if (about_boats && proxies.empty()) continue;  // a reply about boats names one
           InputEvent ev;
-          ev.class_name = reply;
-          ev.plan_instance = s.root;
+          ev.class_name = reply;  // plan_instance stays 0: a reply is routed by its cause (R3)
           ev.cause = id;
           ev.relevant_proxies = proxies;
           ev.fields = f;

@@ -22,14 +22,28 @@ std::string slurp(const std::string& path) {
   return s.str();
 }
 
-TEST(PlanVerifyCli, ShippedPlanHoldsAndExitsZero) {
+TEST(PlanVerifyCli, ShippedPlanIsEffectiveWhenNoBoatRunsFlat) {
   TempDir dir;
-  const CliResult r =
-      run_flotilla("plan verify " + repo("plans/clv_interrupts.yaml") + " --boats 1", dir);
-  EXPECT_EQ(r.code, 0) << r.out << r.err;
-  EXPECT_NE(r.out.find("minimal: holds"), std::string::npos) << r.out;
+  const CliResult r = run_flotilla("plan verify " + repo("plans/clv_interrupts.yaml") +
+                                       " --boats 1 --without-event ProxyPathFailed",
+                                   dir);
+  // Without ProxyPathFailed the recharge's `ran_flat` cannot fire: minimal fails (exit 1).
+  EXPECT_EQ(r.code, 1) << r.out << r.err;
+  EXPECT_NE(r.out.find("assuming the environment never sends: ProxyPathFailed"), std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("transition 'recharge/ran_flat' never fires"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("effective: holds"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("interrupts_resumable: holds"), std::string::npos) << r.out;
+}
+
+TEST(PlanVerifyCli, UnknownEventClassIsRejected) {
+  TempDir dir;
+  const CliResult r = run_flotilla(
+      "plan verify " + repo("plans/clv_standard.yaml") + " --without-event NoSuchEvent", dir);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("--without-event: 'NoSuchEvent' is not an input event class"),
+            std::string::npos)
+      << r.err;
 }
 
 TEST(PlanVerifyCli, DeadlockCounterexampleReplaysToItsMarking) {
@@ -79,7 +93,7 @@ TEST(PlanVerifyCli, ExportOfAPlanWithBoatsIsALocatedError) {
   const CliResult r =
       run_flotilla("plan export " + repo("plans/clv_standard.yaml") + " --pnml", dir);
   EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.err.find("clv_standard.yaml:47:12: error: requirement 'all RT' of transition "
+  EXPECT_NE(r.err.find("clv_standard.yaml:49:12: error: requirement 'all RT' of transition "
                        "'boats_selected' is not `>= n G`; the plan does not fit a P/T net"),
             std::string::npos)
       << r.err;

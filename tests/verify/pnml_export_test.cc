@@ -71,7 +71,7 @@ TEST(PnmlExport, PlanWithBoatsDoesNotFitAndSaysWhere) {
   ASSERT_FALSE(sink.diagnostics().empty());
   EXPECT_EQ(
       sink.diagnostics()[0].format().substr(0, repo_path("plans/clv_standard.yaml").size() + 6),
-      repo_path("plans/clv_standard.yaml") + ":47:12");
+      repo_path("plans/clv_standard.yaml") + ":49:12");
 }
 
 TEST(PnmlExport, SubMissionDoesNotFit) {

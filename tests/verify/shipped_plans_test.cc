@@ -1,5 +1,5 @@
-// Every plan in plans/ verified (docs/plan-verification.md), for two boats (one for
-// clv_interrupts_reassign, whose two-boat space is beyond the test's budget). Every shipped plan is
+// Every plan in plans/ verified (docs/plan-verification.md), for two boats
+// (clv_interrupts_reassign: its own test at the end). Every shipped plan is
 // minimal. Three are not effective under the full environment, for one reason: a boat whose path
 // fails (ProxyPathFailed: it ran flat) is `stranded`, a place with no way out by design (the run
 // ends there, docs/mission-format.md), so the goal is unreachable from that marking. The tests pin
@@ -68,7 +68,6 @@ TEST_P(ShippedPlan, IsEffectiveWhenNoBoatRunsFlat) {
 INSTANTIATE_TEST_SUITE_P(Plans, ShippedPlan,
                          ::testing::Values(Expected{"plans/clv_standard.yaml", 2, false},
                                            Expected{"plans/clv_interrupts.yaml", 2, false},
-                                           Expected{"plans/clv_interrupts_reassign.yaml", 1, false},
                                            Expected{"plans/clv_dangerous_area.yaml", 2, true},
                                            Expected{"plans/connect_station_keep.yaml", 2, true},
                                            Expected{"plans/assemble.yaml", 2, true},
@@ -76,11 +75,30 @@ INSTANTIATE_TEST_SUITE_P(Plans, ShippedPlan,
                                            Expected{"plans/station_relocate.yaml", 2, true},
                                            Expected{"plans/traverse_area_standalone.yaml", 2, true},
                                            Expected{"plans/traverse_dangerous_area.yaml", 2, true}),
-                         [](const ::testing::TestParamInfo<Expected>& info) {
-                           std::string name = info.param.plan + 6;  // without "plans/"
-                           name = name.substr(0, name.size() - 5);  // without ".yaml"
+                         [](const ::testing::TestParamInfo<Expected>& param_info) {
+                           std::string name = param_info.param.plan + 6;  // without "plans/"
+                           name = name.substr(0, name.size() - 5);        // without ".yaml"
                            return name;
                          });
+
+// clv_interrupts_reassign: even for one boat the space is not finite within 200000 states. Every
+// pull-out adds a generic token to `allocate` (`allocate: [take all P, add 1 G]`) and a
+// ProxyInterruptReceived heard while the boat is elsewhere stays received (R6) and fires again the
+// moment it is back in `execute`, so generic tokens pile up in allocate. Pinned here with a token
+// bound of 3; the verdict for the whole plan is therefore not decided (docs, notes).
+TEST(ShippedPlanReassign, GenericTokensPileUpInAllocate) {
+  const Verified v = verify_plan("plans/clv_interrupts_reassign.yaml", 1, /*token_bound=*/3);
+  EXPECT_EQ(v.get("minimal").verdict, Verdict::kHolds);
+  const PropertyResult& b = v.get("bounded");
+  ASSERT_EQ(b.verdict, Verdict::kFails);
+  EXPECT_EQ(b.summary,
+            "place clv_interrupts_reassign/allocate holds 4 tokens, over the bound of 3 "
+            "(--token-bound)");
+  const Counterexample cx = counterexample_of(v.space, b);
+  EXPECT_EQ(cx.steps.size(), 12u) << counterexample_text(cx);
+  EXPECT_EQ(cx.marking.front(), "clv_interrupts_reassign#1/allocate: G G P:boat0 G")
+      << counterexample_text(cx);
+}
 
 }  // namespace
 }  // namespace flotilla::verify::testing

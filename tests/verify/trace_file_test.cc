@@ -66,11 +66,11 @@ TEST(TraceFile, ErrorsAreLocated) {
       "bad.json", *lib, sink);
   EXPECT_FALSE(t);
   const std::string m = messages(sink);
-  EXPECT_NE(m.find("bad.json:2:14: error: step.event: 'NoSuchEvent' is not an input event class"),
+  EXPECT_NE(m.find("bad.json:2:13: error: step.event: 'NoSuchEvent' is not an input event class"),
             std::string::npos)
       << m;
   EXPECT_NE(
-      m.find("bad.json:3:71: error: step.fields: ProxyInterruptReceived has no field 'colour'"),
+      m.find("bad.json:3:61: error: step.fields: ProxyInterruptReceived has no field 'colour'"),
       std::string::npos)
       << m;
 }
