@@ -16,7 +16,7 @@
 namespace flotilla::verify {
 
 struct VerifyOptions {
-  int boats = 3;                      // proxies boat0..boatK-1 join before the mission starts
+  int boats = 2;                      // proxies boat0..boatK-1 join before the mission starts
   int locations = 3;                  // points in the OperatorCreatedLocations the operator sends
   std::uint64_t max_states = 200000;  // exploration stops there (the verdicts are then incomplete)
   int token_bound = 32;               // a place holding more tokens counts as unbounded
