@@ -1,7 +1,7 @@
 # Engine libraries, one per layer; who may use whom: cmake/layers.txt (docs/architecture.md).
 add_subdirectory(core)
 foreach(layer spn world model fields physics sim planning mission session expect perf stats
-              experiment plot)
+              experiment plot queueing learning)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
     add_subdirectory(${layer})
   endif()
