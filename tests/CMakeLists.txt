@@ -17,7 +17,7 @@ endfunction()
 add_subdirectory(support)
 
 foreach(area core spn world model fields physics sim planning mission session expect scenarios
-             render apps golden layering stats experiment queueing)
+             render apps golden layering stats experiment queueing learning)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

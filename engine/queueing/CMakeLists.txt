@@ -4,3 +4,4 @@
 flotilla_library(queueing
   SOURCES request_types.cc help_queue.cc balking_policy.cc team_model.cc open_queue.cc
           closed_forms.cc oracles.cc)
+add_subdirectory(learners)
