@@ -37,7 +37,7 @@ target_link_libraries(flotilla_embedded PUBLIC flotilla::core)
 add_executable(flotilla main.cc cli_options.cc command_registry.cc progress_bar.cc sanitizer_options.cc ${FLOTILLA_COMMAND_SOURCES})
 target_link_libraries(flotilla PRIVATE flotilla::embedded CLI11::CLI11 nlohmann_json::nlohmann_json)
 foreach(lib spn world model fields physics sim planning mission session expect perf render
-            render_live stats plot experiment)
+            render_live stats plot experiment queueing learning balking)
   if(TARGET flotilla_${lib})
     target_link_libraries(flotilla PRIVATE flotilla::${lib})
   endif()

@@ -270,8 +270,8 @@ const CommandRegistration kRegistration(40, [](CLI::App& app) {
   merge->add_option("-o,--out", merge_opts->out, "Folder for the joined output")->required();
   merge->add_flag("-q,--quiet", merge_opts->quiet, "No summary line");
   merge->callback([merge_opts] { set_exit_code(merge_experiments(*merge_opts)); });
-  sub->callback([opts, merge] {
-    if (merge->parsed()) return;
+  sub->callback([opts, merge, sub] {
+    if (merge->parsed() || !sub->get_subcommands().empty()) return;  // merge, balking, ...
     if (opts->file.empty()) {
       report_error("experiment: give an experiment FILE (or `flotilla experiment merge DIR...`)");
       set_exit_code(exit_status::kBadInput);

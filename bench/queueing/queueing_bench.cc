@@ -1,0 +1,104 @@
+// Throughput of the balking model: team-model events per second (always join and eq. 6.1),
+// Table 6.2's 60 runs, one OQ training run of 5000 episodes, and the plain queue's arrivals per
+// second. Timings are reported, never asserted.
+#include <benchmark/benchmark.h>
+
+#include "engine/core/rng.h"
+#include "engine/queueing/balking_policy.h"
+#include "engine/queueing/learners/balking_training.h"
+#include "engine/queueing/open_queue.h"
+#include "engine/queueing/team_model.h"
+
+namespace flotilla::queueing {
+namespace {
+
+void team_events(benchmark::State& state, bool dynamic_threshold) {
+  TeamConfig c;
+  c.tasks = 1'000'000;  // long episodes: the loop, not the episode set-up
+  c.events_per_episode = 100'000;
+  TeamSim sim(c, 1);
+  AlwaysJoin always;
+  DynamicThreshold dt(10.0, 3.0, 0.27);
+  BalkingPolicy* p = dynamic_threshold ? static_cast<BalkingPolicy*>(&dt) : &always;
+  PolicyAgent agent(std::vector<BalkingPolicy*>(5, p));
+  std::int64_t events = 0;
+  for (auto _ : state) {
+    const EpisodeStats e = sim.run_episode(agent);
+    benchmark::DoNotOptimize(e.total_wait_s);
+    events += e.requests;
+  }
+  state.counters["events_per_s"] =
+      benchmark::Counter(static_cast<double>(events), benchmark::Counter::kIsRate);
+}
+
+void BM_TeamModelEventsDynamicThreshold(benchmark::State& state) {
+  team_events(state, true);
+}
+BENCHMARK(BM_TeamModelEventsDynamicThreshold)->Unit(benchmark::kMillisecond);
+
+void BM_TeamModelEventsThesisEpisodes(benchmark::State& state) {
+  // 30-event episodes as in Table 6.2 (episode set-up included).
+  TeamSim sim(TeamConfig{}, 1);
+  DynamicThreshold dt(10.0, 3.0, 0.27);
+  PolicyAgent agent(std::vector<BalkingPolicy*>(5, &dt));
+  std::int64_t events = 0;
+  for (auto _ : state) {
+    const EpisodeStats e = sim.run_episode(agent);
+    benchmark::DoNotOptimize(e.total_wait_s);
+    events += e.requests;
+  }
+  state.counters["events_per_s"] =
+      benchmark::Counter(static_cast<double>(events), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_TeamModelEventsThesisEpisodes);
+
+void BM_Table62(benchmark::State& state) {
+  for (auto _ : state) {
+    double sum = 0.0;
+    for (int row = 0; row < 3; ++row) {
+      for (int run = 0; run < 20; ++run) {
+        TeamConfig t;
+        if (row == 1) t.discipline = Discipline::kSjf;
+        DynamicThreshold dt(10.0, 3.0, 0.27);
+        AlwaysJoin always;
+        BalkingPolicy* p = row == 0 ? static_cast<BalkingPolicy*>(&dt) : &always;
+        PolicyAgent agent(std::vector<BalkingPolicy*>(5, p));
+        sum += test_run(agent, t, derive_seed(1, "experiment/run" + std::to_string(run)),
+                        RewardKind::kTimeCost, {})
+                   .total_wait_s;
+      }
+    }
+    benchmark::DoNotOptimize(sum);
+  }
+}
+BENCHMARK(BM_Table62)->Unit(benchmark::kMicrosecond);
+
+void BM_OqTraining5000Episodes(benchmark::State& state) {
+  TeamConfig team;
+  team.events_per_episode = 20;
+  const LearnerConfig lc = default_learner_config(LearnMethod::kOq);
+  for (auto _ : state) {
+    const TrainingResult r = train_learner(lc, team, {5000, -1, 0.0, {}}, 1);
+    benchmark::DoNotOptimize(r.curve.back().reward);
+  }
+}
+BENCHMARK(BM_OqTraining5000Episodes)->Unit(benchmark::kMillisecond);
+
+void BM_PlainQueueArrivals(benchmark::State& state) {
+  OpenQueueConfig c;
+  c.arrival_rate_per_s = 0.135;
+  c.service_rate_per_s = 0.27;
+  c.arrivals = 1'000'000;
+  std::int64_t arrivals = 0;
+  for (auto _ : state) {
+    const OpenQueueResult r = simulate_open_queue(c, nullptr, 1);
+    benchmark::DoNotOptimize(r.wait_s.mean);
+    arrivals += static_cast<std::int64_t>(c.arrivals + c.warmup_arrivals);
+  }
+  state.counters["arrivals_per_s"] =
+      benchmark::Counter(static_cast<double>(arrivals), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_PlainQueueArrivals)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace flotilla::queueing
