@@ -66,8 +66,9 @@ int learn(const LearnOptions& o) {
     return exit_status::kBadInput;
   }
   TeamConfig team = settings.team;
-  if (team.events_per_episode == 0)
+  if (team.events_per_episode == 0) {
     team.events_per_episode = *method == LearnMethod::kSingle ? 30 : 20;
+  }
   const std::string problem = config_problem(team);
   if (!problem.empty()) {
     report_error("learn balking: " + problem);

@@ -231,8 +231,9 @@ int simulate(const SimulateOptions& o) {
   row("number waiting Lq", r.mean_in_queue, "mean_in_queue");
   row("time empty P0", r.p_empty, "p_empty");
   row("lost (blocked + balked)", r.lost_fraction(), "lost_fraction");
-  if (exact.is_object())
+  if (exact.is_object()) {
     std::printf("closed form: %s\n", exact["model"].get<std::string>().c_str());
+  }
   return exit_status::kOk;
 }
 

@@ -51,7 +51,11 @@ std::string describe(const ObservationSchema& s) {
 std::uint64_t config_hash(const ConfigPairs& config) {
   std::uint64_t h = 1469598103934665603ULL;
   for (const auto& [k, v] : config) {
-    for (const char c : k + "=" + v + "\n") {
+    std::string line = k;
+    line += "=";
+    line += v;
+    line += "\n";
+    for (const char c : line) {
       h ^= static_cast<unsigned char>(c);
       h *= 1099511628211ULL;
     }
@@ -130,10 +134,22 @@ QTableFile load_q_tables(const std::string& path, const ObservationSchema& expec
       for (const auto& [k, v] : want) {
         const auto it = have.find(k);
         const std::string got = it == have.end() ? "(absent)" : it->second;
-        if (got != v) diff += (diff.empty() ? "" : ", ") + k + " " + got + " (this run: " + v + ")";
+        if (got == v) continue;
+        diff += diff.empty() ? "" : ", ";
+        diff += k;
+        diff += " ";
+        diff += got;
+        diff += " (this run: ";
+        diff += v;
+        diff += ")";
       }
       for (const auto& [k, v] : have) {
-        if (!want.contains(k)) diff += (diff.empty() ? "" : ", ") + k + " " + v + " (unknown here)";
+        if (want.contains(k)) continue;
+        diff += diff.empty() ? "" : ", ";
+        diff += k;
+        diff += " ";
+        diff += v;
+        diff += " (unknown here)";
       }
       fail(path, "the Q-table was trained under another configuration: " + diff);
     }
