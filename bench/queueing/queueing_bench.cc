@@ -22,7 +22,7 @@ void team_events(benchmark::State& state, bool dynamic_threshold) {
   BalkingPolicy* p = dynamic_threshold ? static_cast<BalkingPolicy*>(&dt) : &always;
   PolicyAgent agent(std::vector<BalkingPolicy*>(5, p));
   std::int64_t events = 0;
-  for (auto _ : state) {
+  for (auto _ : state) {  // NOLINT(clang-analyzer-deadcode.DeadStores): the benchmark loop
     const EpisodeStats e = sim.run_episode(agent);
     benchmark::DoNotOptimize(e.total_wait_s);
     events += e.requests;
@@ -31,18 +31,18 @@ void team_events(benchmark::State& state, bool dynamic_threshold) {
       benchmark::Counter(static_cast<double>(events), benchmark::Counter::kIsRate);
 }
 
-void BM_TeamModelEventsDynamicThreshold(benchmark::State& state) {
+void bm_team_model_events_dynamic_threshold(benchmark::State& state) {
   team_events(state, true);
 }
-BENCHMARK(BM_TeamModelEventsDynamicThreshold)->Unit(benchmark::kMillisecond);
+BENCHMARK(bm_team_model_events_dynamic_threshold)->Unit(benchmark::kMillisecond);
 
-void BM_TeamModelEventsThesisEpisodes(benchmark::State& state) {
+void bm_team_model_events_thesis_episodes(benchmark::State& state) {
   // 30-event episodes as in Table 6.2 (episode set-up included).
   TeamSim sim(TeamConfig{}, 1);
   DynamicThreshold dt(10.0, 3.0, 0.27);
   PolicyAgent agent(std::vector<BalkingPolicy*>(5, &dt));
   std::int64_t events = 0;
-  for (auto _ : state) {
+  for (auto _ : state) {  // NOLINT(clang-analyzer-deadcode.DeadStores): the benchmark loop
     const EpisodeStats e = sim.run_episode(agent);
     benchmark::DoNotOptimize(e.total_wait_s);
     events += e.requests;
@@ -50,10 +50,10 @@ void BM_TeamModelEventsThesisEpisodes(benchmark::State& state) {
   state.counters["events_per_s"] =
       benchmark::Counter(static_cast<double>(events), benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_TeamModelEventsThesisEpisodes);
+BENCHMARK(bm_team_model_events_thesis_episodes);
 
-void BM_Table62(benchmark::State& state) {
-  for (auto _ : state) {
+void bm_table62(benchmark::State& state) {
+  for (auto _ : state) {  // NOLINT(clang-analyzer-deadcode.DeadStores): the benchmark loop
     double sum = 0.0;
     for (int row = 0; row < 3; ++row) {
       for (int run = 0; run < 20; ++run) {
@@ -71,26 +71,26 @@ void BM_Table62(benchmark::State& state) {
     benchmark::DoNotOptimize(sum);
   }
 }
-BENCHMARK(BM_Table62)->Unit(benchmark::kMicrosecond);
+BENCHMARK(bm_table62)->Unit(benchmark::kMicrosecond);
 
-void BM_OqTraining5000Episodes(benchmark::State& state) {
+void bm_oq_training5000_episodes(benchmark::State& state) {
   TeamConfig team;
   team.events_per_episode = 20;
   const LearnerConfig lc = default_learner_config(LearnMethod::kOq);
-  for (auto _ : state) {
+  for (auto _ : state) {  // NOLINT(clang-analyzer-deadcode.DeadStores): the benchmark loop
     const TrainingResult r = train_learner(lc, team, {5000, -1, 0.0, {}}, 1);
     benchmark::DoNotOptimize(r.curve.back().reward);
   }
 }
-BENCHMARK(BM_OqTraining5000Episodes)->Unit(benchmark::kMillisecond);
+BENCHMARK(bm_oq_training5000_episodes)->Unit(benchmark::kMillisecond);
 
-void BM_PlainQueueArrivals(benchmark::State& state) {
+void bm_plain_queue_arrivals(benchmark::State& state) {
   OpenQueueConfig c;
   c.arrival_rate_per_s = 0.135;
   c.service_rate_per_s = 0.27;
   c.arrivals = 1'000'000;
   std::int64_t arrivals = 0;
-  for (auto _ : state) {
+  for (auto _ : state) {  // NOLINT(clang-analyzer-deadcode.DeadStores): the benchmark loop
     const OpenQueueResult r = simulate_open_queue(c, nullptr, 1);
     benchmark::DoNotOptimize(r.wait_s.mean);
     arrivals += static_cast<std::int64_t>(c.arrivals + c.warmup_arrivals);
@@ -98,7 +98,7 @@ void BM_PlainQueueArrivals(benchmark::State& state) {
   state.counters["arrivals_per_s"] =
       benchmark::Counter(static_cast<double>(arrivals), benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_PlainQueueArrivals)->Unit(benchmark::kMillisecond);
+BENCHMARK(bm_plain_queue_arrivals)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace flotilla::queueing

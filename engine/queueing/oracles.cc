@@ -137,6 +137,7 @@ std::vector<OracleResult> run_queue_oracles(std::uint64_t seed, double scale) {
   }
   {  // b_n = 1/(n+1) at the thesis' load
     std::vector<double> b;
+    b.reserve(61);
     for (int n = 0; n < 60; ++n) b.push_back(1.0 / (n + 1.0));
     b.push_back(0.0);
     JoinProbabilities policy(b, RngStream(seed, "oracle/bn/join"));

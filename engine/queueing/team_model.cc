@@ -102,8 +102,9 @@ void TeamSim::complete_current() {
   if (served_out_ != nullptr) served_out_->push_back({current_, current_start_s_, end});
   if (current_.boat >= 0) {
     const auto b = static_cast<std::size_t>(current_.boat);
-    if (--pending_[b] == 0 && status_[b] == BoatStatus::kWaiting)
+    if (--pending_[b] == 0 && status_[b] == BoatStatus::kWaiting) {
       status_[b] = BoatStatus::kAutonomy;
+    }
   }
   in_service_ = false;
   if (!queue_.empty()) start_next(end);

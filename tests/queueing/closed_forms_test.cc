@@ -31,6 +31,7 @@ TEST(ClosedForms, Mm1kExamples) {
 
 TEST(ClosedForms, BalkingInverseNPlusOneIsPoisson) {
   std::vector<double> b;
+  b.reserve(100);
   for (int n = 0; n < 100; ++n) b.push_back(1.0 / (n + 1.0));
   const QueueMeasures m = balking_bn(0.25, 0.27, b);
   EXPECT_NEAR(m.p0, 0.396164, 1e-6);

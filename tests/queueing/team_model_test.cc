@@ -12,7 +12,7 @@
 namespace flotilla::queueing {
 namespace {
 
-EpisodeStats run(TeamConfig c, BalkingPolicy& p, std::uint64_t seed,
+EpisodeStats run(const TeamConfig& c, BalkingPolicy& p, std::uint64_t seed,
                  std::vector<ServedRequest>* served = nullptr) {
   TeamSim sim(c, seed);
   sim.record_served(served);

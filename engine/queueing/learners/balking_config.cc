@@ -57,8 +57,9 @@ BalkingSettings read_settings(const YamlValue& root, DiagnosticSink& sink) {
       t.tasks = static_cast<int>(m.optional_int("tasks", Bounds::in(1, 100000), t.tasks));
       m.finish();
     }
-    if (t.tasks < t.boats)
+    if (t.tasks < t.boats) {
       sink.error(v.where(), "balking.team: tasks must be at least one per boat");
+    }
   }
   if (const YamlValue v = b.get("arrivals"); v.defined()) {
     MapReader m(v, sink, "balking.arrivals");

@@ -114,7 +114,7 @@ learning::ConfigPairs learner_config_pairs(const LearnerConfig& lc, const TeamCo
 }
 
 BalkingLearner::BalkingLearner(LearnerConfig config, const TeamConfig& team, std::uint64_t seed)
-    : config_(std::move(config)),
+    : config_(config),
       types_(static_cast<int>(team.types.size())),
       max_tasks_(max_tasks_of(team)),
       boats_(team.boats),
