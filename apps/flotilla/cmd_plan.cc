@@ -172,7 +172,9 @@ CommandRegistration reg(30, [](CLI::App& app) {
   ex->add_flag("--pnml", *ex_pnml, "PNML P/T net (ISO/IEC 15909-2), for plans that fit one")
       ->required();
   ex->add_option("-o,--output", *ex_out, "output file (default: standard output)");
-  ex->callback([ex_path, ex_out] {
+  // The flag's storage is captured so it outlives this function (CLI11 writes it while parsing).
+  ex->callback([ex_path, ex_out, ex_pnml] {
+    if (!*ex_pnml) return;  // --pnml is required: CLI11 refused the command line already
     const int rc = plan_export_pnml(*ex_path, *ex_out);
     if (rc != 0) set_exit_code(rc);
   });
