@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "apps/flotilla/balking_settings_arg.h"
 #include "apps/flotilla/cli_options.h"
 #include "apps/flotilla/command_registry.h"
 #include "engine/core/diagnostics.h"
@@ -74,14 +75,10 @@ int run_balking_experiment(const BalkingExperimentOptions& o) {
     report_error("experiment balking: --table must be 6.2 or 6.3 (figures are not implemented)");
     return exit_status::kBadInput;
   }
-  BalkingSettings settings = default_balking_settings();
-  try {
-    if (!o.config.empty()) settings = load_balking_settings(o.config);
-  } catch (const LoadError& e) {
-    for (const Diagnostic& d : e.diagnostics()) std::cerr << d.format() << "\n";
-    report_error("experiment balking: the config cannot be used: fix the errors above");
-    return exit_status::kBadInput;
-  }
+  const std::optional<BalkingSettings> loaded =
+      balking_settings_or_report(o.config, "experiment balking");
+  if (!loaded) return exit_status::kBadInput;
+  const BalkingSettings& settings = *loaded;
   TeamConfig team = settings.team;
   if (team.events_per_episode == 0) team.events_per_episode = 30;
   const std::string problem = config_problem(team);

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "apps/flotilla/balking_settings_arg.h"
 #include "apps/flotilla/cli_options.h"
 #include "apps/flotilla/command_registry.h"
 #include "engine/core/diagnostics.h"
@@ -57,14 +58,10 @@ int learn(const LearnOptions& o) {
     report_error("learn balking: unknown --method '" + o.method + "' (single, fullstate, uq, oq)");
     return exit_status::kBadInput;
   }
-  BalkingSettings settings = default_balking_settings();
-  try {
-    if (!o.config.empty()) settings = load_balking_settings(o.config);
-  } catch (const LoadError& e) {
-    for (const Diagnostic& d : e.diagnostics()) std::cerr << d.format() << "\n";
-    report_error("learn balking: the config cannot be used: fix the errors above");
-    return exit_status::kBadInput;
-  }
+  const std::optional<BalkingSettings> loaded =
+      balking_settings_or_report(o.config, "learn balking");
+  if (!loaded) return exit_status::kBadInput;
+  const BalkingSettings& settings = *loaded;
   TeamConfig team = settings.team;
   if (team.events_per_episode == 0) {
     team.events_per_episode = *method == LearnMethod::kSingle ? 30 : 20;
