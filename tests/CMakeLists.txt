@@ -5,10 +5,11 @@ include(GoogleTest)
 function(flotilla_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
-  target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gmock GTest::gtest_main)
+  # The source and ../shared folders come from tests/support/source_paths.h, not from a definition
+  # on every test file (which would make each checkout recompile all of them).
+  target_link_libraries(${name} PRIVATE ${ARG_DEPS} flotilla::test_support GTest::gtest GTest::gmock
+                                        GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
-  target_compile_definitions(${name} PRIVATE FLOTILLA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                                             FLOTILLA_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
   flotilla_warnings(${name})
   gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
                        PROPERTIES LABELS ${name})

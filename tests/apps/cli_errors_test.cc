@@ -7,6 +7,7 @@
 #include <string>
 
 #include "tests/support/cli.h"
+#include "tests/support/source_paths.h"
 #include "tests/support/temp_dir.h"
 
 namespace flotilla {
@@ -27,8 +28,8 @@ class CliErrors : public ::testing::Test {
            "world: {water: [[0, 0], [100, 0], [100, 100], [0, 100]]}\n"
            "boats:\n"
            "  - {name: a, model: " +
-           std::string(FLOTILLA_SOURCE_DIR) +
-           "/models/airboat/airboat.urdf, position: [50, 50]}\n" + extra;
+           test_support::source_dir() + "/models/airboat/airboat.urdf, position: [50, 50]}\n" +
+           extra;
   }
 
   test_support::TempDir dir_{"flotilla-cli-errors"};
@@ -140,8 +141,7 @@ TEST_F(CliErrors, DiagonalCurrentGridIsALocatedErrorNotABadAlloc) {
         "  current: {type: grid, file: diag.csv}\n"
         "boats:\n"
         "  - {name: a, model: " +
-            std::string(FLOTILLA_SOURCE_DIR) +
-            "/models/airboat/airboat.urdf, position: [50, 50]}\n");
+            test_support::source_dir() + "/models/airboat/airboat.urdf, position: [50, 50]}\n");
   const Result r = cli("run -q '" + path("s.yaml") + "'");
   EXPECT_EQ(r.code, 2) << r.err;
   EXPECT_NE(r.err.find(path("diag.csv") +

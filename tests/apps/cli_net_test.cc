@@ -15,27 +15,13 @@
 
 #include "engine/core/file_io.h"
 #include "tests/support/cli.h"
+#include "tests/support/source_paths.h"
 
 namespace flotilla {
 namespace {
 
-// ../shared next to the source tree; FLOTILLA_SHARED_DIR in the environment overrides it (a git
-// worktree elsewhere).
-const std::string kDir =
-    std::string(std::getenv("FLOTILLA_SHARED_DIR") ? std::getenv("FLOTILLA_SHARED_DIR")
-                                                   : FLOTILLA_SHARED_DIR) +
-    "/data/pnml";
-
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> out;
-  std::stringstream in(line);
-  std::string cell;
-  while (std::getline(in, cell, ',')) {
-    if (!cell.empty() && cell.back() == '\r') cell.pop_back();
-    out.push_back(cell);
-  }
-  return out;
-}
+// ../shared/data/pnml (FLOTILLA_SHARED_DIR in the environment overrides ../shared).
+const std::string kDir = test_support::shared_path("data/pnml");
 
 class CliNet : public ::testing::Test {
  protected:
@@ -51,14 +37,14 @@ TEST_F(CliNet, ReferenceAnswersOfTheContestAreExact) {
   std::stringstream in(*csv);
   std::string line;
   std::getline(in, line);
-  const std::vector<std::string> header = split(line);
+  const std::vector<std::string> header = test_support::split_csv_line(line);
   const std::vector<std::string> answers = {
       "STATES",   "RG_EDGES", "MAX_TOKEN_IN_PLACE", "MAX_TOKEN_PER_MARKING", "ReachabilityDeadlock",
       "Liveness", "OneSafe",  "QuasiLiveness",      "StableMarking"};
   int checked = 0;
   while (std::getline(in, line)) {
     if (line.empty()) continue;
-    const auto row = split(line);
+    const auto row = test_support::split_csv_line(line);
     SCOPED_TRACE(row.at(0));
     const auto r = run("net analyse --json '" + kDir + "/" + row.at(0) + "/model.pnml'");
     ASSERT_EQ(r.code, 0) << r.err;

@@ -4,6 +4,7 @@
 
 #include "engine/core/file_io.h"
 #include "tests/support/cli.h"
+#include "tests/support/source_paths.h"
 
 namespace flotilla {
 namespace {
@@ -22,7 +23,7 @@ class CliPlan : public ::testing::Test {
 
 TEST_F(CliPlan, ShippedPlansValidateClean) {
   std::string out, err;
-  const std::string plans = std::string(FLOTILLA_SOURCE_DIR) + "/plans/";
+  const std::string plans = test_support::source_dir() + "/plans/";
   EXPECT_EQ(run("plan validate '" + plans + "clv_standard.yaml' '" + plans + "clv_interrupts.yaml'",
                 &out, &err),
             0)
@@ -42,10 +43,10 @@ TEST_F(CliPlan, BrokenPlanIsAnErrorWithFileAndLine) {
 TEST_F(CliPlan, DotWritesAGraph) {
   std::string out, err;
   const std::string dot = dir_.file("clv.dot");
-  ASSERT_EQ(run("plan dot '" + std::string(FLOTILLA_SOURCE_DIR) + "/plans/clv_standard.yaml' -o '" +
-                    dot + "'",
-                &out, &err),
-            0)
+  ASSERT_EQ(
+      run("plan dot '" + test_support::source_dir() + "/plans/clv_standard.yaml' -o '" + dot + "'",
+          &out, &err),
+      0)
       << err;
   const std::string text = read_file(dot).value_or("");
   EXPECT_TRUE(text.starts_with("digraph")) << text.substr(0, 80);

@@ -8,6 +8,7 @@
 #include "engine/core/file_io.h"
 #include "engine/sim/trace_reader.h"
 #include "tests/support/cli.h"
+#include "tests/support/source_paths.h"
 
 namespace flotilla {
 namespace {
@@ -101,7 +102,7 @@ TEST_F(Cli, MissionErrorIsAFileLineColumnError) {
   write("m.yaml",
         "format: flotilla-scenario/1\n"
         "include: " +
-            std::string(FLOTILLA_SOURCE_DIR) +
+            test_support::source_dir() +
             "/worlds/clv_lake.yaml\n"
             "mission:\n"
             "  execution: sometimes\n");

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/support/source_paths.h"
+
 namespace flotilla {
 namespace {
 
@@ -23,7 +25,7 @@ TEST(FileIo, RealFilesAndExtensions) {
   EXPECT_EQ(resolve_relative("/a/b/c.urdf", "/abs.obj"), "/abs.obj");
   EXPECT_EQ(file_extension("x/Hull.OBJ"), "obj");
   EXPECT_FALSE(read_file("/definitely/not/here").has_value());
-  EXPECT_TRUE(read_file(FLOTILLA_SOURCE_DIR "/CMakeLists.txt").has_value());
+  EXPECT_TRUE(read_file(test_support::source_path("/CMakeLists.txt")).has_value());
 }
 
 }  // namespace

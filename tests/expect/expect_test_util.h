@@ -4,12 +4,13 @@
 
 #include <string>
 
+#include "tests/support/source_paths.h"
 #include "tests/support/temp_dir.h"
 
 namespace flotilla::expect::testing {
 
 inline std::string data_path(const std::string& name) {
-  return std::string(FLOTILLA_SOURCE_DIR) + "/tests/expect/data/" + name;
+  return test_support::source_dir() + "/tests/expect/data/" + name;
 }
 
 // "format / include: <base> / expect: / <expect_lines>": the expect: keys start on line 4.

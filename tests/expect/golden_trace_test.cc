@@ -11,6 +11,7 @@
 #include "engine/core/file_io.h"
 #include "engine/expect/plan_test.h"
 #include "tests/expect/expect_test_util.h"
+#include "tests/support/source_paths.h"
 
 namespace flotilla::expect {
 namespace {
@@ -75,18 +76,13 @@ TEST_F(GoldenTest, AChangedFieldIsReportedAtItsTick) {
 
 TEST_F(GoldenTest, AChangedRunIsReportedAtTheFirstDifferingSample) {
   // The same scenario with charlie starting half a metre further east.
+  const std::string model = test_support::source_path("models/airboat/airboat.urdf");
+  std::string boats = "boats:\n";
+  boats += "  - {name: alpha, model: " + model + ", position: [60, 50], yaw_deg: 0}\n";
+  boats += "  - {name: bravo, model: " + model + ", position: [180, 50], yaw_deg: 180}\n";
+  boats += "  - {name: charlie, model: " + model + ", position: [100.5, 100], yaw_deg: 0}\n";
   const std::string changed =
-      write_scenario(dir_, "crash_changed.yaml", "crash.yaml", "  golden: run.golden\n",
-                     "boats:\n"
-                     "  - {name: alpha, model: " FLOTILLA_SOURCE_DIR
-                     "/models/airboat/airboat.urdf, position: "
-                     "[60, 50], yaw_deg: 0}\n"
-                     "  - {name: bravo, model: " FLOTILLA_SOURCE_DIR
-                     "/models/airboat/airboat.urdf, position: "
-                     "[180, 50], yaw_deg: 180}\n"
-                     "  - {name: charlie, model: " FLOTILLA_SOURCE_DIR
-                     "/models/airboat/airboat.urdf, "
-                     "position: [100.5, 100], yaw_deg: 0}\n");
+      write_scenario(dir_, "crash_changed.yaml", "crash.yaml", "  golden: run.golden\n", boats);
   const CaseResult r = run_scenario_test(changed);
   const std::string msg = only_failure(r);
   EXPECT_NE(msg.find("first difference at tick 0 (t=0.00 s): charlie.x is 100.5 (golden 100"),

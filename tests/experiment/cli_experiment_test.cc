@@ -8,6 +8,7 @@
 
 #include "engine/core/file_io.h"
 #include "tests/support/cli.h"
+#include "tests/support/source_paths.h"
 #include "tests/support/temp_dir.h"
 
 namespace flotilla {
@@ -17,7 +18,7 @@ using test_support::interrupt_flotilla;
 using test_support::run_flotilla;
 using test_support::TempDir;
 
-const std::string kSmall = std::string(FLOTILLA_SOURCE_DIR) + "/tests/experiment/data/small.yaml";
+const std::string kSmall = test_support::source_dir() + "/tests/experiment/data/small.yaml";
 
 std::string slurp(const std::string& path) {
   return read_file(path).value_or("<missing>");
@@ -125,7 +126,7 @@ TEST_F(ExperimentCli, BadExperimentFileIsLocated) {
 TEST(RunSet, OverridesAreAppliedAndErrorsLocated) {
   TempDir dir("flotilla-run-set");
   const std::string scenario =
-      std::string(FLOTILLA_SOURCE_DIR) + "/tests/experiment/data/small_lake.yaml";
+      test_support::source_dir() + "/tests/experiment/data/small_lake.yaml";
   const auto bad = run_flotilla(
       "run '" + scenario + "' -q --set sim.duration_s=5 --set mission.exection=standard", dir);
   EXPECT_EQ(bad.code, 2);

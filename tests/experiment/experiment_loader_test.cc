@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "engine/experiment/jobs.h"
+#include "tests/support/source_paths.h"
 #include "tests/support/temp_dir.h"
 
 namespace flotilla::experiment {
@@ -11,7 +12,7 @@ namespace {
 
 using test_support::TempDir;
 
-const std::string kData = std::string(FLOTILLA_SOURCE_DIR) + "/tests/experiment/data";
+const std::string kData = test_support::source_dir() + "/tests/experiment/data";
 
 // A valid experiment; `gains` and then `extra` are appended (at line 17 and on).
 std::string experiment(const std::string& extra = "", const std::string& gains = "") {
@@ -29,7 +30,7 @@ std::string experiment(const std::string& extra = "", const std::string& gains =
          "      - {name: \"15\", set: {mission.incidents.general_alarm.duration_s: 15}}\n"  // 10
          "conditions:\n"                                                                    // 11
          "  - {name: std, set: {mission.execution: standard, mission.plan: " +
-         std::string(FLOTILLA_SOURCE_DIR) +
+         test_support::source_dir() +
          "/plans/clv_standard.yaml}}\n"                                                    // 12
          "  - {name: int, set: {mission.execution: interrupt}}\n"                          // 13
          "repetitions: 2\n"                                                                // 14

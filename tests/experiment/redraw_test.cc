@@ -10,6 +10,7 @@
 #include "engine/experiment/jobs.h"
 #include "engine/experiment/report.h"
 #include "engine/experiment/run_record.h"
+#include "tests/support/source_paths.h"
 #include "tests/support/temp_dir.h"
 
 namespace flotilla::experiment {
@@ -17,7 +18,7 @@ namespace {
 
 using test_support::TempDir;
 
-const std::string kData = std::string(FLOTILLA_SOURCE_DIR) + "/tests/experiment/data";
+const std::string kData = test_support::source_dir() + "/tests/experiment/data";
 
 // One factor `inside` (levels 2 and 3), two conditions, 3 repetitions; `extra` from line 14 on.
 std::string experiment(const std::string& extra) {

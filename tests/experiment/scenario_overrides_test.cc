@@ -5,12 +5,12 @@
 #include <gtest/gtest.h>
 
 #include "engine/mission/mission_loader.h"
+#include "tests/support/source_paths.h"
 
 namespace flotilla::world {
 namespace {
 
-const std::string kScenario =
-    std::string(FLOTILLA_SOURCE_DIR) + "/tests/experiment/data/small_lake.yaml";
+const std::string kScenario = test_support::source_dir() + "/tests/experiment/data/small_lake.yaml";
 
 mission::MissionScenario load_with(const std::vector<std::string>& assignments) {
   ScenarioOverrides o;
@@ -33,7 +33,7 @@ TEST(ScenarioOverrides, ReplaceScenarioAndMissionSettings) {
   EXPECT_EQ(plain.mission->execution, mission::ExecutionModel::kInterrupt);
   const auto s =
       load_with({"mission.execution=standard", "sim.duration_s=123",
-                 "mission.plan=" + std::string(FLOTILLA_SOURCE_DIR) + "/plans/clv_standard.yaml"});
+                 "mission.plan=" + test_support::source_dir() + "/plans/clv_standard.yaml"});
   EXPECT_EQ(s.mission->execution, mission::ExecutionModel::kStandard);
   EXPECT_DOUBLE_EQ(s.scenario.sim.duration_s, 123.0);
   // Mappings merge: the override keeps the file's other sim settings.

@@ -12,6 +12,7 @@
 #include "engine/experiment/experiment_loader.h"
 #include "engine/experiment/output_dir.h"
 #include "engine/experiment/report.h"
+#include "tests/support/source_paths.h"
 #include "tests/support/temp_dir.h"
 
 namespace flotilla::experiment {
@@ -19,7 +20,7 @@ namespace {
 
 using test_support::TempDir;
 
-const std::string kSmall = std::string(FLOTILLA_SOURCE_DIR) + "/tests/experiment/data/small.yaml";
+const std::string kSmall = test_support::source_dir() + "/tests/experiment/data/small.yaml";
 
 RunsByJob by_job(std::vector<JobResult> results) {
   RunsByJob out;

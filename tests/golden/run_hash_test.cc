@@ -22,12 +22,13 @@
 #include "engine/core/state_hasher.h"
 #include "engine/mission/scenario_run.h"
 #include "engine/sim/trace_writer.h"
+#include "tests/support/source_paths.h"
 #include "tests/support/temp_dir.h"
 
 namespace flotilla::mission {
 namespace {
 
-const std::string kSource = FLOTILLA_SOURCE_DIR;
+const std::string kSource = test_support::source_dir();
 
 struct GoldenRunCase {
   const char* name;      // tests/golden/hashes/<name>.txt

@@ -10,11 +10,12 @@
 
 #include "engine/core/file_io.h"
 #include "tests/layering/layer_check.h"
+#include "tests/support/source_paths.h"
 
 namespace flotilla::layering {
 namespace {
 
-const std::string kRoot = FLOTILLA_SOURCE_DIR;
+const std::string kRoot = test_support::source_dir();
 const std::string kTablePath = "cmake/layers.txt";
 
 std::string all(const std::vector<std::string>& errors) {

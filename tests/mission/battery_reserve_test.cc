@@ -8,12 +8,13 @@
 #include <cmath>
 
 #include "engine/mission/scenario_run.h"
+#include "tests/support/source_paths.h"
 #include "tests/support/temp_dir.h"
 
 namespace flotilla::mission {
 namespace {
 
-const std::string kRoot = std::string(FLOTILLA_SOURCE_DIR);
+const std::string kRoot = test_support::source_dir();
 
 // A square lake 200 m a side with one dock in its south-west corner and two boats; `mission` from
 // line 10 on (the plan is line 10).

@@ -5,12 +5,13 @@
 #include "engine/core/diagnostics.h"
 #include "engine/mission/mission_loader.h"
 #include "engine/mission/scenario_run.h"
+#include "tests/support/source_paths.h"
 #include "tests/support/temp_dir.h"
 
 namespace flotilla::mission {
 namespace {
 
-const std::string kRoot = std::string(FLOTILLA_SOURCE_DIR);
+const std::string kRoot = test_support::source_dir();
 
 class MissionKeys : public ::testing::Test {
  protected:

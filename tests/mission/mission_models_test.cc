@@ -9,6 +9,7 @@
 #include <cstdlib>
 
 #include "tests/mission/mission_test_util.h"
+#include "tests/support/source_paths.h"
 
 namespace flotilla::mission {
 namespace {
@@ -17,7 +18,7 @@ using testing::data_path;
 using testing::MissionRecorder;
 
 std::string world_path(const std::string& name) {
-  return std::string(FLOTILLA_SOURCE_DIR) + "/worlds/" + name;
+  return test_support::source_dir() + "/worlds/" + name;
 }
 
 RunOverrides planar(std::uint64_t seed) {

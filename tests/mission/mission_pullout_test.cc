@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "tests/mission/mission_test_util.h"
+#include "tests/support/source_paths.h"
 #include "tests/support/temp_dir.h"
 
 namespace flotilla::mission {
@@ -95,7 +96,7 @@ namespace {
 // plans pass it through the run's one global `recharge_station`.)
 TEST(MissionPullout, BoatsCriticalAtTheSameTickGoToTheirOwnNearestDock) {
   test_support::TempDir dir("flotilla-pullout");
-  const std::string root = FLOTILLA_SOURCE_DIR;
+  const std::string root = test_support::source_dir();
   const std::string model = root + "/models/airboat/airboat.urdf";
   std::string text =
       "format: flotilla-scenario/1\n"

@@ -9,11 +9,12 @@
 
 #include "engine/mission/scenario_run.h"
 #include "engine/sim/simulation.h"
+#include "tests/support/source_paths.h"
 
 namespace flotilla::mission::testing {
 
 inline std::string data_path(const std::string& name) {
-  return std::string(FLOTILLA_SOURCE_DIR) + "/tests/mission/data/" + name;
+  return test_support::source_dir() + "/tests/mission/data/" + name;
 }
 
 // Keeps every mission record of the run (the trace's `mission` lines).

@@ -10,6 +10,7 @@
 #include "engine/model/boat_model.h"
 #include "engine/model/primitive_meshes.h"
 #include "tests/model/model_test_files.h"
+#include "tests/support/source_paths.h"
 
 namespace flotilla::model {
 namespace {
@@ -115,7 +116,7 @@ TEST(MeshLoader, QuadsAreTriangulated) {
 }
 
 TEST(MeshLoader, ShippedMeshesAreClosedAndWoundOutwards) {
-  const std::string dir = std::string(FLOTILLA_SOURCE_DIR) + "/models/airboat/meshes/";
+  const std::string dir = test_support::source_dir() + "/models/airboat/meshes/";
   const TriangleMesh hull = load_ok(dir + "hull.obj");
   EXPECT_EQ(hull.indices.size() / 3, 420u);
   const double hull_volume = signed_volume(hull);

@@ -6,11 +6,12 @@
 #include "engine/model/boat_model.h"
 #include "engine/model/mesh_loader.h"
 #include "tests/model/model_test_files.h"
+#include "tests/support/source_paths.h"
 
 namespace flotilla::model {
 namespace {
 
-const std::string kSource = FLOTILLA_SOURCE_DIR;
+const std::string kSource = test_support::source_dir();
 
 TEST(ModelLoad, AirboatRigidBodyAndGeometry) {
   const BoatModel m = load_boat_model(kSource + "/models/airboat/airboat.urdf");

@@ -11,6 +11,7 @@
 
 #include "engine/world/scenario_loader.h"
 #include "tests/planning/planning_test_util.h"
+#include "tests/support/source_paths.h"
 
 namespace flotilla::planning {
 namespace {
@@ -241,7 +242,7 @@ TEST(PathPlanner, RejectsNonPositiveClearance) {
 }
 
 TEST(PathPlanner, BayWorldPathsFromEveryBoatToEveryLocation) {
-  const auto scenario = world::load_scenario(FLOTILLA_SOURCE_DIR "/worlds/bay.yaml");
+  const auto scenario = world::load_scenario(test_support::source_path("/worlds/bay.yaml"));
   const PathPlanner planner(scenario.world);
   for (const auto& boat : scenario.boats) {
     for (const auto& loc : scenario.world.locations) {

@@ -6,6 +6,7 @@
 
 #include "render/renderer.h"
 #include "tests/render/render_fixtures.h"
+#include "tests/support/source_paths.h"
 
 namespace flotilla::render {
 namespace {
@@ -16,7 +17,7 @@ sim::Trace square_trace() {
   t.header.world.water.points = {{-50, -50}, {50, -50}, {50, 50}, {-50, 50}};
   t.header.world.current.field = world::UniformCurrent{{0.0, 0.0}};
   t.header.boats.push_back(
-      {"solo", "airboat", std::string(FLOTILLA_SOURCE_DIR) + "/models/airboat/airboat.urdf"});
+      {"solo", "airboat", test_support::source_dir() + "/models/airboat/airboat.urdf"});
   sim::TraceSample s;
   sim::TraceBoatState b;
   b.x_m = 20.0;

@@ -10,6 +10,7 @@
 #include "render/png_io.h"
 #include "render/render_error.h"
 #include "tests/render/render_fixtures.h"
+#include "tests/support/source_paths.h"
 
 namespace flotilla::render {
 namespace {
@@ -41,8 +42,7 @@ TEST_P(Golden, FrameMatchesTheStoredImage) {
   const sim::Trace trace = testing::small_trace();
   Renderer renderer(trace.header, testing::small_options(c.camera));
   const Image actual = renderer.render(trace, c.time_s);
-  const std::string golden =
-      std::string(FLOTILLA_SOURCE_DIR) + "/tests/render/golden/" + c.name + ".png";
+  const std::string golden = test_support::source_dir() + "/tests/render/golden/" + c.name + ".png";
   if (std::getenv("FLOTILLA_UPDATE_GOLDEN") != nullptr) {
     write_png(golden, actual);
     GTEST_SKIP() << "wrote " << golden;
@@ -72,7 +72,7 @@ INSTANTIATE_TEST_SUITE_P(SmallTrace, Golden,
                          [](const auto& param_info) { return std::string(param_info.param.name); });
 
 Image stored(const char* name) {
-  return read_png(std::string(FLOTILLA_SOURCE_DIR) + "/tests/render/golden/" + name + ".png");
+  return read_png(test_support::source_dir() + "/tests/render/golden/" + name + ".png");
 }
 
 // The tolerance above cannot hide one boat at its minimum size. In the top view a boat lifted 10

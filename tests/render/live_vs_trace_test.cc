@@ -9,6 +9,7 @@
 #include "engine/world/scenario_loader.h"
 #include "render/live_frames.h"
 #include "tests/render/render_fixtures.h"
+#include "tests/support/source_paths.h"
 
 namespace flotilla::render {
 namespace {
@@ -52,7 +53,7 @@ class MissionHook : public sim::ControlHook {
 TEST(LiveFrames, EqualTheFramesOfTheRecordedTrace) {
   testing::TempDir dir;
   world::ScenarioSpec scenario =
-      world::load_scenario(std::string(FLOTILLA_SOURCE_DIR) + "/worlds/lake.yaml");
+      world::load_scenario(test_support::source_dir() + "/worlds/lake.yaml");
   scenario.sim.duration_s = 6.0;
   const auto models = sim::load_boat_models(scenario);
   sim::Simulation simulation(scenario, models);

@@ -2,17 +2,18 @@
 #include "tests/render/render_fixtures.h"
 
 #include "engine/sim/trace_reader.h"
+#include "tests/support/source_paths.h"
 
 namespace flotilla::render::testing {
 
 std::string small_trace_path() {
-  return std::string(FLOTILLA_SOURCE_DIR) + "/tests/render/data/small.trace";
+  return test_support::source_dir() + "/tests/render/data/small.trace";
 }
 
 sim::Trace small_trace() {
   sim::Trace t = sim::read_trace(small_trace_path());
   for (sim::TraceBoat& b : t.header.boats) {
-    b.model_path = std::string(FLOTILLA_SOURCE_DIR) + "/" + b.model_path;
+    b.model_path = test_support::source_dir() + "/" + b.model_path;
   }
   return t;
 }

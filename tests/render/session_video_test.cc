@@ -7,6 +7,7 @@
 #include "render/live_frames.h"
 #include "render/trace_playback.h"
 #include "tests/render/render_fixtures.h"
+#include "tests/support/source_paths.h"
 
 namespace flotilla::render {
 namespace {
@@ -38,7 +39,7 @@ RenderJob small_job(const std::string& output, std::optional<double> at_s = {}) 
 
 session::RunSettings planar_lake(double duration_s) {
   session::RunSettings s;
-  s.scenario = std::string(FLOTILLA_SOURCE_DIR) + "/worlds/lake.yaml";
+  s.scenario = test_support::source_dir() + "/worlds/lake.yaml";
   s.overrides.fidelity = world::Fidelity::kPlanar;
   s.overrides.duration_s = duration_s;
   return s;

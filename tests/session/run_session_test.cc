@@ -10,12 +10,13 @@
 #include "engine/mission/mission_summary.h"
 #include "engine/physics/water_world.h"
 #include "engine/sim/trace_reader.h"
+#include "tests/support/source_paths.h"
 #include "tests/support/temp_dir.h"
 
 namespace flotilla::session {
 namespace {
 
-const std::string kRoot = FLOTILLA_SOURCE_DIR;
+const std::string kRoot = test_support::source_dir();
 
 using test_support::TempDir;
 

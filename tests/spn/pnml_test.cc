@@ -8,27 +8,13 @@
 
 #include "engine/core/file_io.h"
 #include "engine/spn/pt_net.h"
+#include "tests/support/source_paths.h"
 
 namespace flotilla::spn {
 namespace {
 
-// ../shared next to the source tree; FLOTILLA_SHARED_DIR in the environment overrides it (a git
-// worktree elsewhere).
-const std::string kDir =
-    std::string(std::getenv("FLOTILLA_SHARED_DIR") ? std::getenv("FLOTILLA_SHARED_DIR")
-                                                   : FLOTILLA_SHARED_DIR) +
-    "/data/pnml";
-
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> out;
-  std::stringstream in(line);
-  std::string cell;
-  while (std::getline(in, cell, ',')) {
-    if (!cell.empty() && cell.back() == '\r') cell.pop_back();  // CRLF files
-    out.push_back(cell);
-  }
-  return out;
-}
+// ../shared/data/pnml (FLOTILLA_SHARED_DIR in the environment overrides ../shared).
+const std::string kDir = test_support::shared_path("data/pnml");
 
 std::optional<PtNet> load(const std::string& model) {
   const std::string path = kDir + "/" + model + "/model.pnml";
@@ -46,7 +32,7 @@ TEST(Pnml, ReferenceAnswersOfTheModelCheckingContest) {
   std::stringstream in(*csv);
   std::string line;
   std::getline(in, line);
-  const std::vector<std::string> header = split(line);
+  const std::vector<std::string> header = test_support::split_csv_line(line);
   auto col = [&](const std::vector<std::string>& row, const std::string& name) {
     for (std::size_t i = 0; i < header.size(); ++i) {
       if (header[i] == name) return row.at(i);
@@ -58,7 +44,7 @@ TEST(Pnml, ReferenceAnswersOfTheModelCheckingContest) {
   int checked = 0;
   while (std::getline(in, line)) {
     if (line.empty()) continue;
-    const auto row = split(line);
+    const auto row = test_support::split_csv_line(line);
     const std::string model = row.at(0);
     SCOPED_TRACE(model);
     auto net = load(model);

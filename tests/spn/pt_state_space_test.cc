@@ -14,16 +14,13 @@
 #include "engine/spn/pt_marking_layout.h"
 #include "engine/spn/pt_net.h"
 #include "engine/spn/pt_state_store.h"
+#include "tests/support/source_paths.h"
 
 namespace flotilla::spn {
 namespace {
 
-// ../shared next to the source tree; FLOTILLA_SHARED_DIR in the environment overrides it (a git
-// worktree elsewhere).
-const std::string kDir =
-    std::string(std::getenv("FLOTILLA_SHARED_DIR") ? std::getenv("FLOTILLA_SHARED_DIR")
-                                                   : FLOTILLA_SHARED_DIR) +
-    "/data/pnml";
+// ../shared/data/pnml (FLOTILLA_SHARED_DIR in the environment overrides ../shared).
+const std::string kDir = test_support::shared_path("data/pnml");
 
 PtNet parse(const std::string& text) {
   DiagnosticSink sink;

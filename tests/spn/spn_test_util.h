@@ -12,6 +12,7 @@
 #include "engine/spn/plan_loader.h"
 #include "engine/spn/runtime.h"
 #include "tests/support/builtin_files.h"
+#include "tests/support/source_paths.h"
 
 namespace flotilla::spn::testing {
 
@@ -40,7 +41,7 @@ inline std::shared_ptr<const PlanLibrary> plan(const std::string& name, const st
 // Loads a plan file of the repository's plans/ folder.
 inline std::shared_ptr<const PlanLibrary> repo_plan(const std::string& file) {
   DiagnosticSink sink;
-  auto lib = load_plan(std::string(FLOTILLA_SOURCE_DIR) + "/plans/" + file, catalogue(), sink);
+  auto lib = load_plan(test_support::source_dir() + "/plans/" + file, catalogue(), sink);
   EXPECT_TRUE(lib) << diagnostics_text(sink);
   return lib;
 }

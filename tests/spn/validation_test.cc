@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "tests/spn/spn_test_util.h"
+#include "tests/support/source_paths.h"
 
 namespace flotilla::spn {
 namespace {
@@ -333,16 +334,14 @@ TEST(Validation, WarningBatteryCriticalHandling) {
 TEST(Validation, RepositoryPlansAreClean) {
   // Every plan in plans/ loads with no error and no warning (issue 4: "all must validate clean").
   std::vector<std::string> files;
-  for (const auto& e :
-       std::filesystem::directory_iterator(std::string(FLOTILLA_SOURCE_DIR) + "/plans")) {
+  for (const auto& e : std::filesystem::directory_iterator(test_support::source_dir() + "/plans")) {
     if (e.path().extension() == ".yaml") files.push_back(e.path().filename().string());
   }
   std::sort(files.begin(), files.end());
   EXPECT_GE(files.size(), 10u);
   for (const std::string& file : files) {
     DiagnosticSink sink;
-    auto lib =
-        load_plan(std::string(FLOTILLA_SOURCE_DIR) + "/plans/" + file, testing::catalogue(), sink);
+    auto lib = load_plan(test_support::source_dir() + "/plans/" + file, testing::catalogue(), sink);
     EXPECT_TRUE(lib) << file;
     EXPECT_EQ(testing::diagnostics_text(sink), "") << file;
   }
@@ -368,7 +367,7 @@ namespace {
 
 // The annotated example of docs/plan-format.md is a valid plan (loaded as if it were in plans/).
 TEST(Validation, DocumentationExampleIsValid) {
-  const std::string doc_path = std::string(FLOTILLA_SOURCE_DIR) + "/docs/plan-format.md";
+  const std::string doc_path = test_support::source_dir() + "/docs/plan-format.md";
   auto doc = read_file(doc_path);
   ASSERT_TRUE(doc) << doc_path;
   const std::size_t begin = doc->find("```yaml\n");
@@ -377,7 +376,7 @@ TEST(Validation, DocumentationExampleIsValid) {
   ASSERT_NE(end, std::string::npos);
   DiagnosticSink sink;
   auto lib = load_plan_text(doc->substr(begin + 8, end - begin - 8),
-                            std::string(FLOTILLA_SOURCE_DIR) + "/plans/doc_example.yaml",
+                            test_support::source_dir() + "/plans/doc_example.yaml",
                             testing::catalogue(), sink);
   EXPECT_TRUE(lib);
   EXPECT_EQ(testing::diagnostics_text(sink), "");

@@ -7,12 +7,13 @@
 #include <sstream>
 
 #include "tests/support/cli.h"
+#include "tests/support/source_paths.h"
 
 namespace flotilla::test_support {
 namespace {
 
 std::string repo(const std::string& relative) {
-  return std::string(FLOTILLA_SOURCE_DIR) + "/" + relative;
+  return test_support::source_dir() + "/" + relative;
 }
 
 std::string slurp(const std::string& path) {

@@ -11,6 +11,7 @@
 #include "engine/verify/counterexample.h"
 #include "engine/verify/properties.h"
 #include "engine/verify/state_space.h"
+#include "tests/support/source_paths.h"
 
 namespace flotilla::verify::testing {
 
@@ -20,7 +21,7 @@ inline std::shared_ptr<const spn::EventCatalogue> catalogue() {
 }
 
 inline std::string repo_path(const std::string& relative) {
-  return std::string(FLOTILLA_SOURCE_DIR) + "/" + relative;
+  return test_support::source_dir() + "/" + relative;
 }
 
 inline std::shared_ptr<const spn::PlanLibrary> load(const std::string& relative) {

@@ -8,13 +8,14 @@
 #include "engine/core/file_io.h"
 #include "engine/world/scenario_loader.h"
 #include "tests/support/builtin_files.h"
+#include "tests/support/source_paths.h"
 #include "tests/world/scenario_test_util.h"
 
 namespace flotilla::world {
 namespace {
 
-const std::string kWorlds = std::string(FLOTILLA_SOURCE_DIR) + "/worlds/";
-const std::string kModel = std::string(FLOTILLA_SOURCE_DIR) + "/models/airboat/airboat.urdf";
+const std::string kWorlds = test_support::source_dir() + "/worlds/";
+const std::string kModel = test_support::source_dir() + "/models/airboat/airboat.urdf";
 
 ScenarioSpec load_clean(const std::string& name) {
   const ScenarioSpec s = load_scenario(kWorlds + name);
@@ -94,7 +95,7 @@ namespace {
 
 // The yaml blocks of docs/world-format.md, in order.
 std::vector<std::string> doc_yaml_blocks() {
-  const auto doc = read_file(std::string(FLOTILLA_SOURCE_DIR) + "/docs/world-format.md");
+  const auto doc = read_file(test_support::source_dir() + "/docs/world-format.md");
   std::vector<std::string> blocks;
   if (!doc) return blocks;
   std::size_t pos = 0;

@@ -7,6 +7,7 @@
 
 #include "engine/core/file_io.h"
 #include "engine/world/scenario_loader.h"
+#include "tests/support/source_paths.h"
 #include "tests/world/scenario_test_util.h"
 
 namespace flotilla::world {
@@ -14,7 +15,7 @@ namespace {
 
 // The lake scenario with its model path pointing at the placeholder of `dir`.
 std::string lake_text() {
-  auto text = read_file(std::string(FLOTILLA_SOURCE_DIR) + "/worlds/lake.yaml");
+  auto text = read_file(test_support::source_dir() + "/worlds/lake.yaml");
   if (!text) return "";
   const std::string from = "../models/airboat/airboat.urdf", to = "boat.urdf";
   for (auto pos = text->find(from); pos != std::string::npos; pos = text->find(from, pos)) {
