@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets (the `fuzz` preset: clang, FLOTILLA_FUZZ=ON) and runs each of the
-# four for $1 seconds (default 60; CI gives 45, so about 3 minutes in all), seeded with the plans of
-# plans/ (the PNML importer with ../shared/data/pnml models when present, the scenario loader with
-# worlds/ (scenarios and the grid CSV) and tests/mission/data/, the trace reader with tests/render/data/small.trace). Exits
-# non-zero when a fuzzer finds a crash (the input is kept under <build>/artifacts/).
+# five for $1 seconds (default 60; CI gives 36, so about 3 minutes in all). Seeds: the plans of
+# plans/ (plan loader); the ../shared/data/pnml models when present (PNML importer); worlds/ (its
+# scenarios and grid CSV) and tests/mission/data/ (scenario loader); tests/render/data/small.trace
+# (trace reader); experiments/ and tests/experiment/data/ (experiment loader). Exits non-zero when
+# a fuzzer finds a crash (the input is kept under <build>/artifacts/).
 # FLOTILLA_FUZZ_BUILD_DIR picks another build folder; FLOTILLA_FUZZERS (space-separated) runs only
 # some of them.
 set -euo pipefail
@@ -18,7 +19,7 @@ else
   cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
     -DFLOTILLA_FUZZ=ON -DFLOTILLA_BUILD_TESTS=OFF -DFLOTILLA_BUILD_BENCH=OFF >/dev/null
 fi
-read -r -a fuzzers <<<"${FLOTILLA_FUZZERS:-plan_loader_fuzzer pnml_fuzzer scenario_loader_fuzzer trace_reader_fuzzer}"
+read -r -a fuzzers <<<"${FLOTILLA_FUZZERS:-plan_loader_fuzzer pnml_fuzzer scenario_loader_fuzzer trace_reader_fuzzer experiment_loader_fuzzer}"
 cmake --build "$build" --target "${fuzzers[@]}" -j "$jobs"
 
 mkdir -p "$build/artifacts"
@@ -37,6 +38,11 @@ for fuzzer in "${fuzzers[@]}"; do
   elif [[ "$fuzzer" == trace_reader_fuzzer ]]; then
     max_len=16384
     cp tests/render/data/small.trace "$corpus/small.trace"
+  elif [[ "$fuzzer" == experiment_loader_fuzzer ]]; then
+    max_len=16384
+    for f in experiments/*.yaml tests/experiment/data/*.yaml; do
+      cp "$f" "$corpus/$(basename "$(dirname "$f")")-$(basename "$f")"
+    done
   elif [[ "$fuzzer" == pnml_fuzzer ]]; then
     # Seeds: the small contest models (when ../shared is there) and one written here.
     printf '%s' '<pnml><net id="n" type="ptnet"><place id="p"><initialMarking><text>1</text></initialMarking></place><transition id="t"/><arc id="a" source="p" target="t"><inscription><text>1</text></inscription></arc></net></pnml>' >"$corpus/seed.pnml"

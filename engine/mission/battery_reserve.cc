@@ -66,8 +66,15 @@ FarthestWater farthest_from_stations(const planning::PathPlanner& planner,
     if (best > out.path_m) out = FarthestWater{p, best, nearest->name};
   };
   const Vec2 lo = planner.water_lo(), hi = planner.water_hi();
-  for (double y = lo.y() + spacing_m / 2; y < hi.y(); y += spacing_m) {
-    for (double x = lo.x() + spacing_m / 2; x < hi.x(); x += spacing_m) consider(Vec2{x, y});
+  // Cell centres counted with integers (a float counter would drift and miss or add a row).
+  const auto cells = [&](double from, double to) {
+    return std::max(0, static_cast<int>(std::ceil((to - from) / spacing_m - 0.5)));
+  };
+  const int rows = cells(lo.y(), hi.y()), cols = cells(lo.x(), hi.x());
+  for (int row = 0; row < rows; ++row) {
+    for (int col = 0; col < cols; ++col) {
+      consider(Vec2{lo.x() + (col + 0.5) * spacing_m, lo.y() + (row + 0.5) * spacing_m});
+    }
   }
   for (const Vec2& p : extra) consider(p);
   return out;
