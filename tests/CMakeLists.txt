@@ -18,7 +18,7 @@ endfunction()
 add_subdirectory(support)
 
 foreach(area core spn verify world model fields physics sim planning mission session expect scenarios
-             render apps golden layering stats experiment queueing learning)
+             render apps golden layering stats experiment queueing learning plot)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

@@ -153,6 +153,92 @@ void body(const StripChart& c) {
   legend(labels);
 }
 
+void check(const LineChart& c) {
+  for (const LineSeries& s : c.series) {
+    if (s.y.size() != s.x.size() || (!s.band.empty() && s.band.size() != s.x.size())) {
+      throw std::invalid_argument("line chart series '" + s.label +
+                                  "': x, y and band must have one value per point");
+    }
+    for (double b : s.band) {
+      if (!(b >= 0.0)) {
+        throw std::invalid_argument("line chart series '" + s.label +
+                                    "': a band half-width is negative or NaN");
+      }
+    }
+  }
+}
+
+void body(const LineChart& c) {
+  Range xr, yr;
+  for (const LineSeries& s : c.series) {
+    for (std::size_t i = 0; i < s.x.size(); ++i) {
+      const double b = s.band.empty() ? 0.0 : s.band[i];
+      xr.add(s.x[i]);
+      yr.add(s.y[i] - b);
+      yr.add(s.y[i] + b);
+    }
+  }
+  if (!std::isfinite(xr.lo)) xr.lo = 0.0, xr.hi = 1.0;
+  if (xr.hi <= xr.lo) xr.hi = xr.lo + 1.0;
+  // The y range follows the data (a learning curve's rewards need not straddle zero).
+  if (!std::isfinite(yr.lo)) yr.lo = 0.0, yr.hi = 1.0;
+  const double pad = std::max(1e-9, (yr.hi - yr.lo) * 0.08);
+  yr.lo -= pad;
+  yr.hi += pad;
+  pladv(0);
+  plvpor(0.1, 0.97, 0.25, 0.9);
+  plwind(xr.lo, xr.hi, yr.lo, yr.hi);
+  plcol0(15);
+  plbox("bcnst", 0.0, 0, "bcnstgv", 0.0, 0);
+  pllab(c.x_label.c_str(), c.y_label.c_str(), c.title.c_str());
+  std::vector<std::string> labels;
+  for (std::size_t s = 0; s < c.series.size(); ++s) {
+    const LineSeries& ser = c.series[s];
+    labels.push_back(ser.label);
+    if (ser.x.empty()) continue;
+    const int colour = kColours[s % 6];
+    if (!ser.band.empty()) {
+      // The band: one polygon along y + band and back along y - band, in the line's colour at
+      // a quarter opacity (cmap0 entry 14 is free for it).
+      PLINT r = 0, g = 0, b = 0;
+      PLFLT alpha = 1.0;
+      plgcol0a(colour, &r, &g, &b, &alpha);
+      plscol0a(14, r, g, b, 0.25);
+      std::vector<double> px, py;
+      for (std::size_t i = 0; i < ser.x.size(); ++i) {
+        px.push_back(ser.x[i]);
+        py.push_back(ser.y[i] + ser.band[i]);
+      }
+      for (std::size_t i = ser.x.size(); i-- > 0;) {
+        px.push_back(ser.x[i]);
+        py.push_back(ser.y[i] - ser.band[i]);
+      }
+      plcol0(14);
+      plfill(static_cast<PLINT>(px.size()), px.data(), py.data());
+    }
+    plcol0(colour);
+    plwidth(2.0);
+    plline(static_cast<PLINT>(ser.x.size()), ser.x.data(), ser.y.data());
+    plwidth(1.0);
+  }
+  plcol0(15);
+  pllsty(2);
+  for (double m : c.x_marks) {
+    const double x[] = {m, m};
+    const double y[] = {yr.lo, yr.hi};
+    plline(2, x, y);
+  }
+  pllsty(1);
+  plschr(0.0, 0.8);
+  for (std::size_t s = 0; s < labels.size(); ++s) {
+    plcol0(kColours[s % 6]);
+    const std::string text = std::string(kSymbols[s % 6]) + " " + labels[s];
+    plmtex("b", 3.5 + 1.4 * static_cast<double>(s), 0.0, 0.0, text.c_str());
+  }
+  plschr(0.0, 1.0);
+  plcol0(15);
+}
+
 template <typename Chart>
 void draw_both(const Chart& chart, const std::string& stem) {
   draw_file("pngcairo", stem + ".png", [&] { body(chart); });
@@ -165,6 +251,10 @@ void draw(const PointChart& chart, const std::string& path_stem) {
   draw_both(chart, path_stem);
 }
 void draw(const StripChart& chart, const std::string& path_stem) {
+  draw_both(chart, path_stem);
+}
+void draw(const LineChart& chart, const std::string& path_stem) {
+  check(chart);
   draw_both(chart, path_stem);
 }
 
