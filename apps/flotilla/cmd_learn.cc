@@ -1,8 +1,8 @@
 // `flotilla learn balking --method single|fullstate|uq|oq [--episodes N] [--seeds K] [--config F]
 // [--switch-at E (--mu-after M | --mix-after MIX)] [--jobs N] [--seed S] -o DIR`: trains the
 // balking learners of thesis ch. 6 on K seeds (in parallel, results by seed index, so the output
-// does not depend on --jobs) and writes curve.csv, curve_mean.csv, curve.png/.svg (mean +- SEM per
-// block of episodes) and one Q-table file per seed (docs/balking.md).
+// does not depend on --jobs) and writes curve.csv, curve_mean.csv, curve.png/.svg (a line with a
+// mean +- SEM band per block of episodes) and one Q-table file per seed (docs/balking.md).
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -115,14 +115,14 @@ int learn(const LearnOptions& o) {
     // Blocks of episodes: each seed's block mean, then mean +- SEM over the seeds.
     std::ofstream mean_csv(o.out + "/curve_mean.csv");
     mean_csv << "first_episode,episodes,seeds,mean_reward,sem_reward\n";
-    plot::PointChart chart;
-    chart.title = "flotilla learn balking --method " + name + " (mean +- SEM over " +
-                  std::to_string(o.seeds) + " seeds)";
+    plot::LineChart chart;
+    chart.title = "flotilla learn balking --method " + name;
+    chart.x_label = "training episode";
     chart.y_label = "episode reward (mean of " + std::to_string(o.block) + " episodes)";
-    plot::PointSeries series;
-    series.label = name;
+    if (schedule.switch_at >= 0) chart.x_marks.push_back(schedule.switch_at);
+    plot::LineSeries series;
+    series.label = name + " (mean +- SEM over " + std::to_string(o.seeds) + " seeds)";
     const int blocks = (schedule.episodes + o.block - 1) / o.block;
-    const int label_every = std::max(1, blocks / 10);
     for (int b = 0; b < blocks; ++b) {
       const int first = b * o.block;
       const int last = std::min(schedule.episodes, first + o.block);
@@ -135,9 +135,9 @@ int learn(const LearnOptions& o) {
       const stats::SampleSummary sum = stats::summarize(per_seed);
       mean_csv << first << "," << last - first << "," << per_seed.size() << ","
                << csv_number(sum.mean) << "," << csv_number(sum.sem) << "\n";
-      chart.categories.push_back(b % label_every == 0 ? std::to_string(first) : "");
+      series.x.push_back(first + 0.5 * (last - first));
       series.y.push_back(sum.mean);
-      series.err.push_back(sum.sem);
+      series.band.push_back(sum.sem);
     }
     chart.series.push_back(series);
     plot::draw(chart, o.out + "/curve");

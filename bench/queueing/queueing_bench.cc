@@ -1,11 +1,14 @@
-// Throughput of the balking model: team-model events per second (always join and eq. 6.1),
-// Table 6.2's 60 runs, one OQ training run of 5000 episodes, and the plain queue's arrivals per
-// second. Timings are reported, never asserted.
+// Throughput of the balking model: team-model events per second (always join and eq. 6.1, and
+// with the Leave action offered at every event), Table 6.2's 60 runs, one OQ training run of 5000
+// episodes, Fig. 6.8 at the spec's lengths (training included), and the plain queue's arrivals
+// per second. Timings are reported, never asserted.
 #include <benchmark/benchmark.h>
 
 #include "engine/core/rng.h"
 #include "engine/queueing/balking_policy.h"
+#include "engine/queueing/learners/balking_figures.h"
 #include "engine/queueing/learners/balking_training.h"
+#include "engine/queueing/learners/leave_rule.h"
 #include "engine/queueing/open_queue.h"
 #include "engine/queueing/team_model.h"
 
@@ -83,6 +86,37 @@ void bm_oq_training5000_episodes(benchmark::State& state) {
   }
 }
 BENCHMARK(bm_oq_training5000_episodes)->Unit(benchmark::kMillisecond);
+
+// The Leave rule asked for every waiting request at each event (eq. 6.1 decides the joins).
+void bm_team_model_events_leave_rule(benchmark::State& state) {
+  TeamConfig c;
+  c.tasks = 1'000'000;
+  c.events_per_episode = 100'000;
+  TeamSim sim(c, 1);
+  DynamicThreshold dt(10.0, 3.0, 0.27);
+  PolicyAgent joins(std::vector<BalkingPolicy*>(5, &dt));
+  LeaveRuleAgent agent(joins, RewardParams{});
+  std::int64_t events = 0;
+  for (auto _ : state) {  // NOLINT(clang-analyzer-deadcode.DeadStores): the benchmark loop
+    const EpisodeStats e = sim.run_episode(agent);
+    benchmark::DoNotOptimize(e.total_wait_s);
+    events += e.requests;
+  }
+  state.counters["events_per_s"] =
+      benchmark::Counter(static_cast<double>(events), benchmark::Counter::kIsRate);
+}
+BENCHMARK(bm_team_model_events_leave_rule)->Unit(benchmark::kMillisecond);
+
+// Fig. 6.8 as `experiment balking --figure 6.8` computes it: FullState, UQ and OQ trained on 10
+// seeds x 5000 episodes, then 5 bars x 30 test runs, on one thread.
+void bm_figure68(benchmark::State& state) {
+  for (auto _ : state) {  // NOLINT(clang-analyzer-deadcode.DeadStores): the benchmark loop
+    FigureLab lab(default_balking_settings(), FigureOptions{});
+    const BarFigure f = lab.bars("6.8");
+    benchmark::DoNotOptimize(f.bars.back().runs.back());
+  }
+}
+BENCHMARK(bm_figure68)->Unit(benchmark::kMillisecond)->Iterations(2);
 
 void bm_plain_queue_arrivals(benchmark::State& state) {
   OpenQueueConfig c;

@@ -22,6 +22,10 @@ void HelpQueue::push(const Request& r) {
   if (size_ == items_.size()) items_.push_back(r);
   std::size_t i = size_++;
   items_[i] = r;
+  sift_up(i);
+}
+
+void HelpQueue::sift_up(std::size_t i) {
   while (i > 0) {
     const std::size_t parent = (i - 1) / 2;
     if (!before(items_[i], items_[parent])) break;
@@ -56,6 +60,41 @@ Request HelpQueue::pop_next() {
     sift_down(0);
   }
   return r;
+}
+
+const Request& HelpQueue::at(std::size_t i) const {
+  return discipline_ == Discipline::kFifo ? items_[(head_ + i) % items_.size()] : items_[i];
+}
+
+std::size_t HelpQueue::ahead_of(const Request& r) const {
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < size_; ++i) {
+    const Request& o = at(i);
+    if (o.sequence == r.sequence) continue;
+    const bool first = discipline_ == Discipline::kFifo ? o.sequence < r.sequence : before(o, r);
+    if (first) ++n;
+  }
+  return n;
+}
+
+bool HelpQueue::remove(std::uint64_t sequence) {
+  std::size_t i = 0;
+  while (i < size_ && at(i).sequence != sequence) ++i;
+  if (i == size_) return false;
+  if (discipline_ == Discipline::kFifo) {
+    for (std::size_t j = i; j + 1 < size_; ++j) {
+      items_[(head_ + j) % items_.size()] = items_[(head_ + j + 1) % items_.size()];
+    }
+    --size_;
+    return true;
+  }
+  --size_;
+  if (i < size_) {
+    items_[i] = items_[size_];
+    sift_down(i);
+    sift_up(i);
+  }
+  return true;
 }
 
 void HelpQueue::clear() {

@@ -31,8 +31,16 @@ class HelpQueue {
   bool empty() const { return size_ == 0; }
   void clear();
 
+  // For the Leave action (a waiting request withdrawn, thesis 7.2): the i-th waiting request in
+  // storage order (FIFO: arrival order; SJF: heap order), i < size(); how many waiting requests
+  // are served before `r`; and the removal of the request with `sequence` (false: not waiting).
+  const Request& at(std::size_t i) const;
+  std::size_t ahead_of(const Request& r) const;
+  bool remove(std::uint64_t sequence);
+
  private:
   void sift_down(std::size_t i);
+  void sift_up(std::size_t i);
   static bool before(const Request& a, const Request& b) {
     return a.service_s < b.service_s || (a.service_s == b.service_s && a.sequence < b.sequence);
   }

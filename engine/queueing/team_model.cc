@@ -37,6 +37,7 @@ TeamSim::TeamSim(TeamConfig config, std::uint64_t master_seed)
       boat_pick_(master_seed, "balking/boat_pick"),
       service_(master_seed, "balking/service"),
       failure_(master_seed, "balking/failure"),
+      leave_(master_seed, "balking/leave"),
       queue_(config_.discipline) {
   std::vector<double> shares;
   for (const RequestType& t : config_.types) shares.push_back(t.share);
@@ -127,6 +128,42 @@ int TeamSim::pick_boat(bool autonomous_only) {
   return eligible_[static_cast<std::size_t>(boat_pick_.below(eligible_.size()))];
 }
 
+void TeamSim::offer_leave(TeamAgent& agent) {
+  leave_scratch_.clear();
+  for (std::size_t i = 0; i < queue_.size(); ++i) leave_scratch_.push_back(queue_.at(i));
+  // Asked in arrival order, whatever the storage order of the discipline.
+  std::sort(leave_scratch_.begin(), leave_scratch_.end(),
+            [](const Request& a, const Request& b) { return a.sequence < b.sequence; });
+  for (const Request& r : leave_scratch_) {
+    if (r.boat < 0 || r.type < 0) continue;  // repair jobs stay
+    const auto b = static_cast<std::size_t>(r.boat);
+    const RequestType& rt = config_.types[static_cast<std::size_t>(r.type)];
+    Observation o;
+    o.boat = r.boat;
+    o.type = r.type;
+    o.p_fail = rt.p_fail;
+    o.queue_length = static_cast<int>(queue_.ahead_of(r)) + (in_service_ ? 1 : 0);
+    o.tasks_left = tasks_[b];
+    o.time_s = now_s_;
+    o.statuses = status_;
+    o.tasks = tasks_;
+    if (!agent.leave(o, now_s_ - r.arrival_s)) continue;
+    queue_.remove(r.sequence);
+    ++stats_.leaves;
+    stats_.total_wait_s += now_s_ - r.arrival_s;
+    stats_.queue_wait_s += now_s_ - r.arrival_s;
+    const bool failed = leave_.uniform01() < rt.p_fail;
+    if (--pending_[b] == 0 && status_[b] == BoatStatus::kWaiting) {
+      status_[b] = BoatStatus::kAutonomy;
+    }
+    if (failed) {
+      ++stats_.failures;
+      if (config_.failure == FailureMode::kAbsorbing) status_[b] = BoatStatus::kFailed;
+    }
+    agent.left(o, failed);
+  }
+}
+
 EpisodeStats TeamSim::run_episode(TeamAgent& agent) {
   reset();
   const bool autonomous = config_.arrivals == ArrivalProcess::kAutonomous;
@@ -155,6 +192,7 @@ EpisodeStats TeamSim::run_episode(TeamAgent& agent) {
       boat = pick_boat(true);
     }
     if (boat < 0) break;  // no boat can get an event: the episode is over
+    if (agent.offers_leave()) offer_leave(agent);
     const auto b = static_cast<std::size_t>(boat);
     const double u_type = types_.uniform01();
     int type = 0;

@@ -53,6 +53,7 @@ struct EpisodeStats {
   int balks = 0;
   int failures = 0;
   int served = 0;             // requests and repairs served
+  int leaves = 0;             // joined requests withdrawn from the queue (the Leave action)
   double total_wait_s = 0.0;  // sum over joined requests (and repairs) of service end - request
   double queue_wait_s = 0.0;  // sum of service start - request
   double end_s = 0.0;         // the last event, or the end of the drain
@@ -82,6 +83,23 @@ class TeamAgent {
     return false;
   }
   virtual void episode_end() {}
+
+  // The Leave action (thesis 7.2, beyond the thesis' model): an agent that offers it is asked at
+  // every event, for each request still waiting (not in service), whether its boat leaves the
+  // queue. `o.queue_length` is then the number in the system ahead of it (the one in service
+  // included), `waited_s` the time since it joined. A request that leaves is out of the queue, its
+  // wait so far counts, and it fails with its type's probability as a balk does (stream
+  // balking/leave); `left` hears the outcome.
+  virtual bool offers_leave() const { return false; }
+  virtual bool leave(const Observation& o, double waited_s) {
+    (void)o;
+    (void)waited_s;
+    return false;
+  }
+  virtual void left(const Observation& o, bool failed) {
+    (void)o;
+    (void)failed;
+  }
 };
 
 // One balking policy per boat (the same object may serve several boats).
@@ -99,7 +117,7 @@ class PolicyAgent final : public TeamAgent {
 class TeamSim {
  public:
   // Streams: balking/arrivals, balking/types, balking/boat_pick, balking/service,
-  // balking/failure under `master_seed`; episodes continue them.
+  // balking/failure (and balking/leave) under `master_seed`; episodes continue them.
   TeamSim(TeamConfig config, std::uint64_t master_seed);
 
   const TeamConfig& config() const { return config_; }
@@ -117,12 +135,15 @@ class TeamSim {
   void start_next(double now_s);
   void complete_current();
   void advance_to(double t_s);
+  void offer_leave(TeamAgent& agent);
   int pick_boat(bool autonomous_only);
   double service_rate_of(int type) const;
 
   TeamConfig config_;
   std::vector<double> cumulative_share_;
   RngStream arrivals_, types_, boat_pick_, service_, failure_;
+  RngStream leave_;                     // drawn only when a request leaves
+  std::vector<Request> leave_scratch_;  // the waiting requests asked at one event
   HelpQueue queue_;
   std::vector<BoatStatus> status_;
   std::vector<int> tasks_;

@@ -17,6 +17,13 @@ class PricedAgent final : public TeamAgent {
     return inner_.outcome(o, joined, failed);
   }
   void episode_end() override { inner_.episode_end(); }
+  bool offers_leave() const override { return inner_.offers_leave(); }
+  bool leave(const Observation& o, double waited_s) override { return inner_.leave(o, waited_s); }
+  void left(const Observation& o, bool failed) override {
+    // A boat that leaves is priced as a balk with that outcome (its join was priced already).
+    total_ += balking_reward(kind_, params_, o, false, failed);
+    inner_.left(o, failed);
+  }
   double total() const { return total_; }
 
  private:
@@ -57,7 +64,7 @@ RunMetrics test_run(TeamAgent& agent, const TeamConfig& team, std::uint64_t seed
   TeamSim sim(team, seed);
   PricedAgent priced(agent, reward, params);
   const EpisodeStats st = sim.run_episode(priced);
-  return {st.requests, st.total_wait_s, st.balk_pct(), st.fail_pct(), priced.total()};
+  return {st.requests, st.total_wait_s, st.balk_pct(), st.fail_pct(), priced.total(), st.leaves};
 }
 
 }  // namespace flotilla::queueing

@@ -39,6 +39,7 @@ struct RunMetrics {
   double total_wait_s = 0.0;
   double balk_pct = 0.0, fail_pct = 0.0;
   double team_reward = 0.0;  // under `reward`: the sum of every boat's rewards of the run
+  int leaves = 0;            // requests withdrawn (agents that offer the Leave action)
 };
 
 // One test run (one episode of team.events_per_episode events) of `agent`, the environment's
