@@ -91,8 +91,8 @@ std::string write_curve(const CurveFigure& f, int block, const std::string& out)
   md << "\nWhat the thesis reports, checked:\n\n";
   if (f.id == "6.1") {
     check_line(md, last[0] > first[0],
-               "the single learner's reward rises as it learns (first " + fmt(first[0]) +
-                   ", last " + fmt(last[0]) + ")");
+               "the single learner's reward rises as it learns (first " + fmt(first[0], 4) +
+                   ", last " + fmt(last[0], 4) + ")");
   } else if (f.id == "6.2") {
     // series: FullState, UQ, OQ
     check_line(md, first[2] > first[0],
@@ -184,17 +184,22 @@ std::string write_bars(const BarFigure& f, const std::string& out) {
   const auto better = [&](std::size_t a, std::size_t b) {
     return reward ? sum[a].mean > sum[b].mean : sum[a].mean < sum[b].mean;
   };
+  // "a ahead of b": holds (significant or not at alpha = 0.05) or DIFFERS, with the t-test.
+  const auto ahead = [&](std::size_t a, std::size_t b, const std::string& what) {
+    const auto t = stats::welch_t_test(f.bars[a].runs, f.bars[b].runs);
+    const char* status = !better(a, b)                ? "DIFFERS"
+                         : t && stats::significant(t) ? "holds"
+                                                      : "holds, not significant";
+    md << "- " << status << ": " << what << " (" << welch(a, b) << ")\n";
+  };
   if (f.id.rfind("7.2", 0) == 0) {
     const std::size_t blind = index("OQ trained, queue unseen"), uq = index("LocalState-UQ"),
                       oq = index("LocalState-OQ"), fifo = index("FIFO");
     md << "No thesis values (its future work). Where the trained-with-the-queue policy stands:\n\n";
-    check_line(md, better(blind, uq),
-               "queue unseen after training ahead of LocalState-UQ (never sees it) (" +
-                   welch(blind, uq) + ")");
-    check_line(md, better(blind, fifo), "queue unseen ahead of FIFO (" + welch(blind, fifo) + ")");
-    check_line(
-        md, better(oq, blind),
-        "LocalState-OQ (queue always seen) ahead of queue unseen (" + welch(oq, blind) + ")");
+    ahead(blind, uq, "queue unseen after training ahead of LocalState-UQ (never sees it)");
+    ahead(blind, fifo, "queue unseen ahead of FIFO");
+    ahead(oq, blind, "LocalState-OQ (queue always seen) ahead of queue unseen");
+    ahead(index("OQ + Leave rule"), oq, "OQ with the Leave rule ahead of OQ");
     md << "\n";
     return md.str();
   }
@@ -202,8 +207,8 @@ std::string write_bars(const BarFigure& f, const std::string& out) {
   if (n <= 8) {
     const std::size_t oq = index("LocalState-OQ"), uq = index("LocalState-UQ"),
                       fs = index("FullState");
-    check_line(md, better(oq, uq), "LocalState-OQ ahead of LocalState-UQ (" + welch(oq, uq) + ")");
-    check_line(md, better(oq, fs), "LocalState-OQ ahead of FullState (" + welch(oq, fs) + ")");
+    ahead(oq, uq, "LocalState-OQ ahead of LocalState-UQ");
+    ahead(oq, fs, "LocalState-OQ ahead of FullState");
     if (n == 6) {
       md << "- OQ's gain over UQ: (OQ - UQ) / |UQ| = "
          << fmt(100.0 * (sum[oq].mean - sum[uq].mean) / std::abs(sum[uq].mean))
@@ -213,8 +218,7 @@ std::string write_bars(const BarFigure& f, const std::string& out) {
          << " % (thesis: 40 %)\n";
     } else {
       const std::size_t fifo = index("FIFO");
-      check_line(md, better(oq, fifo),
-                 "LocalState-OQ ahead of FIFO on idle time (" + welch(oq, fifo) + ")");
+      ahead(oq, fifo, "LocalState-OQ ahead of FIFO on idle time");
       bool worst = true;
       for (std::size_t i = 0; i < sum.size(); ++i) worst = worst && sum[fifo].mean >= sum[i].mean;
       check_line(md, worst, "FIFO has the most idle time");
@@ -241,8 +245,8 @@ std::string write_bars(const BarFigure& f, const std::string& out) {
             "under the time-cost reading (spec 2.8) every join costs time, so ours is expected "
             "to fall: a sign convention, not a different behaviour\n";
     }
-    md << "- the team has 30 tasks, one per event (spec 2.4): a run asked for more than 30 events "
-          "ends after 30\n";
+    md << "- one task per event (spec 2.4): for a run of more events than the team's tasks, the "
+          "boats get as many tasks as events (7 per boat at 35), which the learners read as 6\n";
   }
   md << "\n";
   return md.str();

@@ -82,7 +82,9 @@ TEST(BalkingFigures, BarsAreTheSameForAnyJobs) {
   EXPECT_EQ(f8.bars[0].label, "FIFO");
   EXPECT_EQ(f8.bars[0].runs.size(), 7U);
   const BarFigure f16 = one.bars("6.16");
-  EXPECT_EQ(f16.bars.size(), 4U);
+  ASSERT_EQ(f16.bars.size(), 4U);
+  // 35 events get 35 tasks: the run is not cut at the 30 tasks of the training team.
+  EXPECT_NE(f16.bars[2].runs, f16.bars[3].runs);
 }
 
 TEST(BalkingFigures, NoiseChangesTheEnvironmentOnlyAboveLevelZero) {

@@ -324,6 +324,8 @@ BarFigure FigureLab::bars(const std::string& id) {
       const auto env = [&](int) {
         TeamConfig e = nominal;
         e.events_per_episode = events;
+        // One task per event (spec 2.4): 30 tasks would end a 35-event run after 30 events.
+        e.tasks = std::max(e.tasks, events);
         return e;
       };
       f.bars.push_back({std::to_string(events) + " events",
