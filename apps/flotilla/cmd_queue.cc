@@ -16,6 +16,7 @@
 #include "engine/core/rng.h"
 #include "engine/core/run_control.h"
 #include "engine/queueing/balking_policy.h"
+#include "engine/queueing/bn_expression.h"
 #include "engine/queueing/closed_forms.h"
 #include "engine/queueing/open_queue.h"
 #include "engine/queueing/oracles.h"
@@ -40,7 +41,8 @@ struct CheckOptions {
   double scale = 1.0;
 };
 
-// The --balking policy: none | naor:R,C | bn:B0,B1,... (the last repeats) | threshold:N (join
+// The --balking policy: none | naor:R,C | bn:B0,B1,... (the last repeats) | bn:EXPR (in n, e.g.
+// 1/(n+1)) | threshold:N (join
 // iff fewer than N in the system). nullopt with *error on bad text.
 struct BalkingChoice {
   std::unique_ptr<BalkingPolicy> policy;  // nullptr: always join
@@ -90,14 +92,25 @@ std::optional<BalkingChoice> parse_balking(const std::string& text, double mu, s
     return c;
   }
   if (kind == "bn") {
-    bool ok = e.empty();
-    for (double p : v) ok = ok && p >= 0.0 && p <= 1.0;
+    std::vector<double> b = v;
+    if (!e.empty()) {
+      // Not a list of numbers: an expression in n, tabulated as far as the closed form sums.
+      std::string why;
+      const auto tabulated = tabulate_bn_expression(args, 400, &why);
+      if (!tabulated) {
+        *error = "--balking bn:" + args + ": " + why;
+        return std::nullopt;
+      }
+      b = *tabulated;
+    }
+    bool ok = true;
+    for (double p : b) ok = ok && p >= 0.0 && p <= 1.0;
     if (!ok) {
       *error = "--balking bn:B0,B1,... needs joining probabilities in [0, 1] (the last repeats)";
       return std::nullopt;
     }
-    c.policy = std::make_unique<JoinProbabilities>(v, RngStream(seed, "queue/balking"));
-    c.b = v;
+    c.policy = std::make_unique<JoinProbabilities>(b, RngStream(seed, "queue/balking"));
+    c.b = b;
     c.known_b = true;
     return c;
   }
@@ -112,7 +125,7 @@ std::optional<BalkingChoice> parse_balking(const std::string& text, double mu, s
     c.known_b = true;
     return c;
   }
-  *error = "unknown --balking '" + text + "' (none, naor:R,C, bn:B0,B1,..., threshold:N)";
+  *error = "unknown --balking '" + text + "' (none, naor:R,C, bn:B0,B1,..., bn:EXPR, threshold:N)";
   return std::nullopt;
 }
 
@@ -274,7 +287,8 @@ const CommandRegistration kRegistration(60, [](CLI::App& app) {
   sim->add_option("--discipline", so->discipline, "fifo or sjf (shortest drawn service first)");
   sim->add_option("--balking", so->balking,
                   "none | naor:R,C | bn:B0,B1,... (joining probability by number found; the last "
-                  "repeats) | threshold:N");
+                  "repeats) | bn:EXPR (in n: + - * / ^ ( ) exp min max, e.g. 1/(n+1)) | "
+                  "threshold:N");
   sim->add_option("--events", so->events, "Arrivals counted after the warm-up")
       ->check(CLI::Range(std::uint64_t{1000}, std::uint64_t{10'000'000'000}));
   sim->add_option("--warmup", so->warmup, "Arrivals before counting starts")

@@ -3,5 +3,5 @@
 # closed-form oracles it is checked against.
 flotilla_library(queueing
   SOURCES request_types.cc help_queue.cc balking_policy.cc team_model.cc open_queue.cc
-          closed_forms.cc oracles.cc)
+          closed_forms.cc oracles.cc bn_expression.cc)
 add_subdirectory(learners)

@@ -112,6 +112,21 @@ TEST(ExperimentBalkingFigures, RefusesBadFiguresAndConflictingModes) {
   EXPECT_THAT(r.err, HasSubstr("--q-tables 'nowhere' is not a folder"));
 }
 
+TEST(QueueCliBnExpression, SimulatesTheExpressionBesideItsClosedForm) {
+  TempDir dir("flotilla-figures");
+  const auto r = run_flotilla(
+      "queue simulate --arrival-rate 0.25 --service-rate 0.27 --balking 'bn:1/(n+1)' "
+      "--events 200000 --json",
+      dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_THAT(r.out, HasSubstr("M/M/1 with balking b_n"));
+  const auto bad = run_flotilla(
+      "queue simulate --arrival-rate 0.25 --service-rate 0.27 --balking 'bn:1/(n+' --json", dir);
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_THAT(bad.err,
+              HasSubstr("--balking bn:1/(n+: at column 6: expected a number, n, a function"));
+}
+
 TEST(ExperimentBalkingFigures, TablesTakeNoiseOnTheRates) {
   TempDir dir("flotilla-figures");
   ASSERT_EQ(run_flotilla("experiment balking --table 6.2 --runs 5 -o plain", dir).code, 0);

@@ -13,7 +13,8 @@ int max_tasks_of(const TeamConfig& t) {
 
 std::size_t local_index(const Observation& o, int max_tasks) {
   const int k = std::clamp(o.tasks_left, 1, max_tasks) - 1;
-  return static_cast<std::size_t>(o.type * max_tasks + k);
+  return static_cast<std::size_t>(o.type) * static_cast<std::size_t>(max_tasks) +
+         static_cast<std::size_t>(k);
 }
 
 // Runs the greedy OQ learner and counts, per boat and local state, decisions and joins.
