@@ -74,14 +74,18 @@ transitions:
     inputs: [{event: OperatorCreatedLocations, writes: {locations: locations}}]
     from: {create_locations: ">= 1 G"}
     to: {allocate: [take all P, take 1 G]}
+  # Each round of allocation has one generic token. A pull-out or a return starts a round while
+  # another may still be in allocate or plan_paths; the next response answers all of them
+  # (`take all G`, `consume all G`), so no generic token is left behind to pile up (found by
+  # `flotilla plan verify`: with `take 1 G` every such overlap left one G in allocate for good).
   - name: allocated
     inputs: [{event: AllocationResponse, writes: {assignment: assignment}}]
     from: {allocate: ">= 1 G"}
-    to: {plan_paths: [take all P, take 1 G]}
+    to: {plan_paths: [take all P, take all G]}
   - name: paths_planned
     inputs: [{event: PathResponse, writes: {paths: paths}}]
     from: {plan_paths: ">= 1 G"}
-    to: {execute: [take all P, consume 1 G]}
+    to: {execute: [take all P, consume all G]}
   - name: all_paths_done
     inputs: [{event: ProxyPathCompleted, blocking: true}]
     # Boats away in an interrupt must come back first: the inhibitors keep the plan from ending.

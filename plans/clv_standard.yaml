@@ -39,7 +39,7 @@ places:
         fields: {paths: $paths}
         markup: {relevant_proxy: relevant}
   - name: stranded         # out of battery on its path: it waits for a tow
-    suppress: [no_end_path]
+    terminal: true         # a failure end: the run stops here (docs/plan-verification.md)
   - name: end
     end: true
 

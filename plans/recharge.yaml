@@ -28,7 +28,7 @@ places:
         fields: {duration_s: $battery_swap_s, name: battery_swap}
   - name: swapped          # battery swapped: waits for the others of this sub-mission
   - name: stranded         # out of battery before the dock: it waits for a tow
-    suppress: [no_end_path]
+    terminal: true         # a failure end: the run stops here (docs/plan-verification.md)
   - name: end
     end: true
 

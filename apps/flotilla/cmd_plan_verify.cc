@@ -94,6 +94,9 @@ int plan_verify(const PlanVerifyArgs& args) {
     j["edges"] = space.edge_count;
     j["complete"] = space.complete;
     j["seconds"] = seconds;
+    j["states_per_s"] = seconds > 0 ? static_cast<double>(space.nodes.size()) / seconds : 0.0;
+    j["stored_bytes_per_state"] =
+        static_cast<double>(space.stored_bytes()) / static_cast<double>(space.nodes.size());
     j["properties"] = nlohmann::ordered_json::array();
     for (std::size_t i = 0; i < report.properties.size(); ++i) {
       const verify::PropertyResult& p = report.properties[i];
@@ -131,7 +134,8 @@ int plan_verify(const PlanVerifyArgs& args) {
       }
       if (verify::has_counterexample(p)) std::cout << verify::counterexample_text(cxs[i]);
     }
-    std::cout << "explored in " << spn::format_double(std::round(seconds * 1000) / 1000) << " s\n";
+    std::cout << "explored in " << spn::format_double(std::round(seconds * 1000) / 1000) << " s, "
+              << space.stored_bytes() / space.nodes.size() << " bytes stored per state\n";
   }
   return report.all_hold() ? 0 : 1;
 }

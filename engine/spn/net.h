@@ -79,6 +79,9 @@ struct PlaceSpec {
   std::string name;
   bool is_start = false;
   bool is_end = false;
+  // A declared failure end (`terminal: true`, e.g. `stranded`): the run stops when a token enters
+  // it, without the mission's goal. The verifier accepts it as an end (docs/plan-verification.md).
+  bool is_terminal = false;
   std::vector<OutputEventSpec> outputs;
   std::vector<SubMissionSpec> submissions;
   std::vector<std::string> suppressed;  // warning ids

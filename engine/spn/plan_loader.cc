@@ -397,6 +397,12 @@ class Loader {
     }
     place.is_start = m.optional_bool("start", false);
     place.is_end = m.optional_bool("end", false);
+    const YamlValue terminal = m.get("terminal");
+    place.is_terminal = m.optional_bool("terminal", false);
+    if (place.is_terminal && (place.is_end || place.is_start)) {
+      sink_.error(terminal.where(), std::string("a terminal place (a failure end) cannot be ") +
+                                        (place.is_end ? "an end place" : "the start place"));
+    }
     YamlValue outputs = m.get("outputs");
     if (outputs.defined() && !outputs.is_null()) {
       for (const YamlValue& o : outputs.elements(sink_, "outputs")) parse_output(o, plan, place);

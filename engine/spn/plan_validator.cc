@@ -112,7 +112,7 @@ void warn_no_end_path(const PlanLibrary& lib, const PlanModel& plan, DiagnosticS
   std::deque<int> queue;
   for (std::size_t i = 0; i < plan.places.size(); ++i) {
     const PlaceSpec& p = plan.places[i];
-    bool terminal = p.is_end;
+    bool terminal = p.is_end || p.is_terminal;
     for (const OutputEventSpec& o : p.outputs) {
       const Builtin b = lib.catalogue->at(o.class_id).builtin;
       terminal = terminal || b == Builtin::kAbortMission || b == Builtin::kCompleteMission;

@@ -108,6 +108,7 @@ class Runtime {
 
   // Snapshot / restore of the full state (handlers and records are not part of it).
   RuntimeState snapshot() const { return state_; }
+  const RuntimeState& state() const { return state_; }  // read without a copy (the verifier)
   void restore(const RuntimeState& state);
   // Feeds that full state to `out` (runtime_state_hash.cc), e.g. for Simulation::state_hash().
   void append_state(StateHasher& out) const;

@@ -10,13 +10,8 @@
 namespace flotilla::verify {
 namespace {
 
-std::vector<const Edge*> full_path(const StateSpace& space, const PropertyResult& result) {
-  std::vector<const Edge*> path = path_to(space, result.node);
-  if (result.edge >= 0) {
-    path.push_back(&space.nodes[static_cast<std::size_t>(result.node)]
-                        .edges[static_cast<std::size_t>(result.edge)]);
-  }
-  return path;
+std::vector<EnvironmentStep> full_path(const StateSpace& space, const PropertyResult& result) {
+  return steps_to(space, result.node, result.edge);
 }
 
 std::string dot_quoted(const std::string& s) {
@@ -60,10 +55,10 @@ Counterexample counterexample_of(const StateSpace& space, const PropertyResult& 
   Counterexample cx;
   if (!has_counterexample(result)) return cx;
   spn::Runtime rt = make_runtime(space.library, space.options);
-  for (const Edge* e : full_path(space, result)) {
-    cx.step_text.push_back(describe_step(*space.library, rt.snapshot(), e->step));
-    cx.steps.push_back(e->step);
-    apply_step(rt, e->step);
+  for (const EnvironmentStep& step : full_path(space, result)) {
+    cx.step_text.push_back(describe_step(*space.library, rt.state(), step));
+    cx.steps.push_back(step);
+    apply_step(rt, step);
   }
   cx.marking = marking_lines(rt);
   return cx;
@@ -90,7 +85,7 @@ std::string counterexample_dot(const StateSpace& space, const PropertyResult& re
   bool with_marking = false;
   if (has_counterexample(result)) {
     spn::Runtime rt = make_runtime(space.library, space.options);
-    for (const Edge* e : full_path(space, result)) apply_step(rt, e->step);
+    for (const EnvironmentStep& step : full_path(space, result)) apply_step(rt, step);
     // The newest live instance of the drawn plan (the root's instance 1 for the root plan).
     const spn::RuntimeState state = rt.snapshot();
     spn::InstanceId inst = 0;

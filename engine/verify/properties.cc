@@ -8,6 +8,7 @@
 #include <deque>
 #include <map>
 #include <set>
+#include <span>
 
 namespace flotilla::verify {
 namespace {
@@ -44,16 +45,19 @@ std::vector<char> can_reach(const StateSpace& space, const std::vector<std::vect
 }
 
 bool running(const StateNode& n) {
-  return n.mission == spn::InstanceStatus::kRunning;
+  return n.mission == spn::InstanceStatus::kRunning && !n.terminal;
+}
+
+// The accepted ends: the mission completed, or the run stopped in a declared terminal place.
+bool accepted_end(const StateNode& n) {
+  return n.mission == spn::InstanceStatus::kCompleted || n.terminal;
 }
 
 PropertyResult check_minimal(const StateSpace& space) {
   const spn::PlanLibrary& lib = *space.library;
   std::set<std::pair<int, int>> fired(space.initial_facts.fired.begin(),
                                       space.initial_facts.fired.end());
-  for (const StateNode& n : space.nodes) {
-    for (const Edge& e : n.edges) fired.insert(e.facts.fired.begin(), e.facts.fired.end());
-  }
+  for (const StepFacts& f : space.facts) fired.insert(f.fired.begin(), f.fired.end());
   PropertyResult r;
   r.name = "minimal";
   std::size_t total = 0;
@@ -89,7 +93,7 @@ PropertyResult check_effective(const StateSpace& space,
   r.name = "effective";
   std::vector<char> goal(space.nodes.size(), 0);
   for (std::size_t n = 0; n < space.nodes.size(); ++n) {
-    goal[n] = space.nodes[n].mission == spn::InstanceStatus::kCompleted;
+    goal[n] = accepted_end(space.nodes[n]);
   }
   const std::vector<char> ok = can_reach(space, reverse, goal);
   for (std::size_t n = 0; n < space.nodes.size(); ++n) {
@@ -97,7 +101,8 @@ PropertyResult check_effective(const StateSpace& space,
     if (!space.complete) break;  // the goal may lie beyond what was explored
     r.verdict = Verdict::kFails;
     r.node = static_cast<int>(n);
-    r.summary = "from a reachable marking the goal (mission completed) is unreachable";
+    r.summary =
+        "from a reachable marking the goal (mission completed, or a terminal place) is unreachable";
     return r;
   }
   if (space.nodes[0].mission != spn::InstanceStatus::kRunning && !goal[0]) {
@@ -109,6 +114,12 @@ PropertyResult check_effective(const StateSpace& space,
   r.verdict = space.complete ? Verdict::kHolds : Verdict::kUnknown;
   r.summary = space.complete ? "the goal is reachable from every reachable marking (home state)"
                              : "not decided: the exploration is incomplete";
+  std::size_t terminal = 0;
+  for (const StateNode& n : space.nodes) terminal += n.terminal ? 1 : 0;
+  if (terminal > 0) {
+    r.details.push_back(std::to_string(terminal) +
+                        " reachable markings end the run in a terminal place (accepted ends)");
+  }
   return r;
 }
 
@@ -121,20 +132,22 @@ PropertyResult check_bounded(const StateSpace& space) {
     const StateNode& node = space.nodes[n];
     if (node.max_place_tokens > max_place) {
       max_place = node.max_place_tokens;
-      where = node.max_place;
+      where = space.max_place_name(node);
     }
     max_marking = std::max(max_marking, node.marking_tokens);
     if (r.node < 0 && node.over_bound) {
       r.node = static_cast<int>(n);
-      r.summary = "place " + node.max_place + " holds " + std::to_string(node.max_place_tokens) +
-                  " tokens, over the bound of " + std::to_string(space.options.token_bound) +
-                  " (--token-bound)";
+      r.summary = "place " + space.max_place_name(node) + " holds " +
+                  std::to_string(node.max_place_tokens) + " tokens, over the bound of " +
+                  std::to_string(space.options.token_bound) + " (--token-bound)";
     }
-    for (std::size_t e = 0; e < node.edges.size() && r.node < 0; ++e) {
-      if (node.edges[e].facts.error.empty()) continue;
+    const std::span<const Edge> edges = space.edges_of(n);
+    for (std::size_t e = 0; e < edges.size() && r.node < 0; ++e) {
+      const StepFacts& f = space.facts_of(edges[e]);
+      if (f.error.empty()) continue;
       r.node = static_cast<int>(n);
       r.edge = static_cast<int>(e);
-      r.summary = "a step fires without end: " + node.edges[e].facts.error;
+      r.summary = "a step fires without end: " + f.error;
     }
   }
   r.details.push_back("max tokens in a place: " + std::to_string(max_place) +
@@ -160,7 +173,7 @@ PropertyResult check_deadlock(const StateSpace& space) {
     const StateNode& node = space.nodes[n];
     if (!node.expanded || !running(node)) continue;
     bool moves = false;
-    for (const Edge& e : node.edges) moves = moves || e.target != static_cast<int>(n);
+    for (const Edge& e : space.edges_of(n)) moves = moves || e.target != static_cast<int>(n);
     if (moves) continue;
     r.verdict = Verdict::kFails;
     r.node = static_cast<int>(n);
@@ -191,7 +204,8 @@ PropertyResult check_resumable(const StateSpace& space,
     if (it != back.end()) return it->second;
     std::vector<char> target(space.nodes.size(), 0);
     for (std::size_t n = 0; n < space.nodes.size(); ++n) {
-      const auto& where = space.nodes[n].boat_places[static_cast<std::size_t>(b)];
+      target[n] = space.nodes[n].terminal ? 1 : 0;  // the run ended there: nothing to resume
+      const auto& where = space.boat_places_of(space.nodes[n])[static_cast<std::size_t>(b)];
       for (auto [plan, place] : where) {
         const bool source = plan == ip->plan && std::find(ip->sources.begin(), ip->sources.end(),
                                                           place) != ip->sources.end();
@@ -204,10 +218,10 @@ PropertyResult check_resumable(const StateSpace& space,
   };
   std::set<std::string> checked;
   for (std::size_t n = 0; n < space.nodes.size() && r.node < 0; ++n) {
-    const StateNode& node = space.nodes[n];
-    for (std::size_t e = 0; e < node.edges.size() && r.node < 0; ++e) {
-      const Edge& edge = node.edges[e];
-      for (const StepFacts::Return& ret : edge.facts.returns) {
+    const std::span<const Edge> edges = space.edges_of(n);
+    for (std::size_t e = 0; e < edges.size() && r.node < 0; ++e) {
+      const Edge& edge = edges[e];
+      for (const StepFacts::Return& ret : space.facts_of(edge).returns) {
         auto ip = by_place.find({ret.parent_plan, ret.parent_place});
         if (ip == by_place.end() || ip->second->sources.empty()) continue;
         checked.insert(place_name(lib, ret.parent_plan, ret.parent_place));
@@ -260,13 +274,14 @@ PropertyResult check_dropped(const StateSpace& space) {
     return r;
   }
   for (std::size_t n = 0; n < space.nodes.size(); ++n) {
-    const StateNode& node = space.nodes[n];
-    for (std::size_t e = 0; e < node.edges.size(); ++e) {
-      if (node.edges[e].facts.dropped.empty()) continue;
+    const std::span<const Edge> edges = space.edges_of(n);
+    for (std::size_t e = 0; e < edges.size(); ++e) {
+      const StepFacts& f = space.facts_of(edges[e]);
+      if (f.dropped.empty()) continue;
       r.verdict = Verdict::kFails;
       r.node = static_cast<int>(n);
       r.edge = static_cast<int>(e);
-      r.summary = node.edges[e].facts.dropped.front();
+      r.summary = f.dropped.front();
       return r;
     }
   }
@@ -330,7 +345,7 @@ std::vector<InterruptPlace> interrupt_places(const spn::PlanLibrary& library) {
 VerifyReport check_properties(const StateSpace& space) {
   std::vector<std::vector<int>> reverse(space.nodes.size());
   for (std::size_t n = 0; n < space.nodes.size(); ++n) {
-    for (const Edge& e : space.nodes[n].edges) {
+    for (const Edge& e : space.edges_of(n)) {
       auto& from = reverse[static_cast<std::size_t>(e.target)];
       if (from.empty() || from.back() != static_cast<int>(n)) from.push_back(static_cast<int>(n));
     }

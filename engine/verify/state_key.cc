@@ -6,7 +6,7 @@
 
 #include <algorithm>
 #include <cstdint>
-#include <cstdio>
+#include <cstring>
 #include <map>
 #include <vector>
 
@@ -20,6 +20,7 @@ using spn::RuntimeState;
 // Maps the ids in use to 1, 2, 3... in ascending order (0 stays 0: "none").
 class Ranks {
  public:
+  void clear() { ids_.clear(); }
   void use(std::uint64_t id) {
     if (id != 0) ids_.push_back(id);
   }
@@ -38,30 +39,34 @@ class Ranks {
   std::vector<std::uint64_t> ids_;
 };
 
+// Canonical bytes: unsigned numbers as LEB128 varints, signed ones zigzag-coded first, reals as
+// their 8 bytes, every list preceded by its length, so the encoding is injective.
 class KeyWriter {
  public:
+  explicit KeyWriter(std::string& out) : out_(out) { out_.clear(); }
   void num(std::uint64_t v) {
-    out_ += std::to_string(v);
-    out_ += ',';
+    while (v >= 0x80) {
+      out_ += static_cast<char>((v & 0x7F) | 0x80);
+      v >>= 7;
+    }
+    out_ += static_cast<char>(v);
   }
   void snum(std::int64_t v) {
-    out_ += std::to_string(v);
-    out_ += ',';
+    num((static_cast<std::uint64_t>(v) << 1) ^ static_cast<std::uint64_t>(v >> 63));
   }
   void text(const std::string& s) {
     num(s.size());
     out_ += s;
   }
   void real(double v) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.17g,", v);
-    out_ += buf;
+    char bytes[sizeof v];
+    std::memcpy(bytes, &v, sizeof v);
+    out_.append(bytes, sizeof v);
   }
   void mark(char c) { out_ += c; }
-  std::string take() { return std::move(out_); }
 
  private:
-  std::string out_;
+  std::string& out_;
 };
 
 bool live(const InstanceState& s) {
@@ -71,7 +76,18 @@ bool live(const InstanceState& s) {
 }  // namespace
 
 std::string canonical_key(const RuntimeState& state) {
-  Ranks instances, entries, outputs;
+  std::string key;
+  canonical_key(state, key);
+  return key;
+}
+
+void canonical_key(const RuntimeState& state, std::string& out) {
+  // Scratch reused from call to call (the verifier computes one key per edge).
+  thread_local Ranks instances, entries, outputs;
+  thread_local std::vector<std::pair<std::uint64_t, spn::OutputInfo>> live_outputs;
+  instances.clear();
+  entries.clear();
+  outputs.clear();
   for (const InstanceState& s : state.instances) {
     if (!live(s)) continue;
     instances.use(s.id);
@@ -90,7 +106,7 @@ std::string canonical_key(const RuntimeState& state) {
   entries.freeze();
   outputs.freeze();
 
-  KeyWriter w;
+  KeyWriter w(out);
   auto token = [&](const spn::Token& t) {
     w.num(static_cast<std::uint64_t>(t.kind));
     w.snum(t.proxy);
@@ -102,6 +118,9 @@ std::string canonical_key(const RuntimeState& state) {
       w.snum(ts.proxy);
     }
   };
+  std::uint64_t live_instances = 0;
+  for (const InstanceState& s : state.instances) live_instances += live(s) ? 1 : 0;
+  w.num(live_instances);
   for (const InstanceState& s : state.instances) {
     if (!live(s)) continue;
     w.mark('I');
@@ -113,35 +132,46 @@ std::string canonical_key(const RuntimeState& state) {
     w.num(static_cast<std::uint64_t>(s.mode));
     w.num(static_cast<std::uint64_t>(s.status));
     w.num(s.complete ? 1 : 0);
+    w.num(s.places.size());
     for (const spn::PlaceState& p : s.places) {
       w.mark('p');
+      w.num(p.tokens.size());
       for (const spn::PlacedToken& t : p.tokens) {
         token(t.token);
         w.num(entries(t.entry));
       }
       w.mark('e');
+      w.num(p.entries.size());
       for (const spn::PlaceEntry& e : p.entries) {
         w.num(entries(e.id));
         w.snum(e.count);
+        w.num(e.outputs.size());
         for (spn::OutputId o : e.outputs) w.num(outputs(o));
         w.mark('/');
+        w.num(e.proxies.size());
         for (spn::ProxyId q : e.proxies) w.snum(q);
         w.mark(';');
       }
     }
     w.mark('s');
+    w.num(s.slots.size());
     for (const auto& slots : s.slots) {
+      w.num(slots.size());
       for (const spn::SlotState& st : slots) {
         w.num(st.received ? 1 : 0);
+        w.num(st.proxies.size());
         for (spn::ProxyId q : st.proxies) w.snum(q);
         w.mark('/');
+        w.num(st.tasks.size());
         for (spn::TaskId t : st.tasks) w.snum(t);
         w.mark(';');
       }
     }
     w.mark('a');
+    w.num(s.armed.size());
     for (char a : s.armed) w.num(a ? 1 : 0);
     w.mark('c');
+    w.num(s.children.size());
     for (const spn::ChildRef& c : s.children) {
       w.snum(c.place);
       w.snum(c.submission);
@@ -149,15 +179,16 @@ std::string canonical_key(const RuntimeState& state) {
       w.num(entries(c.entry));
     }
     w.mark('r');
+    w.num(s.returned.size());
     for (const spn::Token& t : s.returned) token(t);
     w.num(outputs(s.return_cause));
   }
   // Live output events, in id order (the map is only looked up; sort for a fixed order).
-  std::vector<std::pair<std::uint64_t, spn::OutputInfo>> live_outputs(state.outputs.begin(),
-                                                                      state.outputs.end());
+  live_outputs.assign(state.outputs.begin(), state.outputs.end());
   std::sort(live_outputs.begin(), live_outputs.end(),
             [](const auto& a, const auto& b) { return a.first < b.first; });
   w.mark('O');
+  w.num(live_outputs.size());
   for (const auto& [id, info] : live_outputs) {
     w.num(outputs(id));
     w.num(instances(info.instance));
@@ -165,6 +196,7 @@ std::string canonical_key(const RuntimeState& state) {
     w.num(entries(info.entry));
   }
   w.mark('T');
+  w.num(state.timers.size());
   for (const spn::Timer& t : state.timers) {
     w.real(t.due_s - state.now_s);  // time to go: absolute time is not part of the state
     w.num(outputs(t.cause));
@@ -173,7 +205,6 @@ std::string canonical_key(const RuntimeState& state) {
   }
   w.mark('Q');
   w.num(state.queue.size());
-  return w.take();
 }
 
 }  // namespace flotilla::verify

@@ -1,4 +1,4 @@
-// The identity of a runtime state for the plan verifier: a canonical text of everything in a
+// The identity of a runtime state for the plan verifier: canonical bytes of everything in a
 // spn::RuntimeState that can change what the plan does next, with ids renamed to their rank (so two
 // states that differ only in how many ids were used before are one state) and variable values and
 // absolute time left out (docs/plan-verification.md, "What is abstracted").
@@ -14,6 +14,9 @@ namespace flotilla::verify {
 // armed transitions, live output events, sub-mission instances, task allocations and pending
 // timers (relative to now). Not in the key: variable values, now_s, the id counters, retired
 // instances.
+// The bytes are binary (state_key.cc says how they are laid out).
 std::string canonical_key(const spn::RuntimeState& state);
+// The same into `out` (its capacity reused: no allocation once it is large enough).
+void canonical_key(const spn::RuntimeState& state, std::string& out);
 
 }  // namespace flotilla::verify

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <set>
+#include <span>
 
 #include "engine/verify/state_key.h"
 #include "tests/verify/verify_test_util.h"
@@ -40,9 +41,8 @@ void check_agreement(const std::string& plan, int boats, std::uint64_t max_state
   for (std::size_t n = 1; n < space.nodes.size(); ++n) {
     const StateNode& sn = space.nodes[n];
     spn::Runtime rt = at[static_cast<std::size_t>(sn.parent)];
-    apply_step(rt, space.nodes[static_cast<std::size_t>(sn.parent)]
-                       .edges[static_cast<std::size_t>(sn.parent_edge)]
-                       .step);
+    apply_step(rt, environment_steps(lib, rt.state(), space.without)
+                       .at(static_cast<std::size_t>(sn.parent_edge)));
     at.push_back(std::move(rt));
   }
   std::set<std::string> distinct;
@@ -65,14 +65,23 @@ void check_agreement(const std::string& plan, int boats, std::uint64_t max_state
 
   std::size_t edges = 0;
   for (std::size_t n = 0; n < space.nodes.size(); ++n) {
-    for (const Edge& e : space.nodes[n].edges) {
+    const std::span<const Edge> out = space.edges_of(n);
+    if (!space.nodes[n].expanded) {  // an end: nothing is explored from it
+      ASSERT_TRUE(out.empty()) << "state " << n;
+      continue;
+    }
+    // The edges are the environment's steps in this state, in order (state_space.h).
+    const std::vector<EnvironmentStep> steps = environment_steps(lib, at[n].state(), space.without);
+    ASSERT_EQ(steps.size(), out.size()) << "state " << n;
+    for (std::size_t i = 0; i < out.size(); ++i) {
+      const Edge& e = out[i];
       spn::Runtime rt = at[n];
       rt.clear_records();
-      apply_step(rt, e.step);
-      ASSERT_EQ(firings(rt), e.facts.fired)
-          << "state " << n << ": " << describe_step(lib, at[n].snapshot(), e.step);
+      apply_step(rt, steps[i]);
+      ASSERT_EQ(firings(rt), space.facts_of(e).fired)
+          << "state " << n << ": " << describe_step(lib, at[n].state(), steps[i]);
       ASSERT_EQ(canonical_key(rt.snapshot()), keys[static_cast<std::size_t>(e.target)])
-          << "state " << n << ": " << describe_step(lib, at[n].snapshot(), e.step);
+          << "state " << n << ": " << describe_step(lib, at[n].state(), steps[i]);
       ++edges;
     }
   }
@@ -86,7 +95,7 @@ TEST(RuntimeVerifierAgreement, ClvInterrupts) {
   check_agreement("plans/clv_interrupts.yaml", 1);
 }
 TEST(RuntimeVerifierAgreement, ClvInterruptsReassign) {
-  check_agreement("plans/clv_interrupts_reassign.yaml", 1, 3000);  // incomplete: see notes
+  check_agreement("plans/clv_interrupts_reassign.yaml", 1);
 }
 TEST(RuntimeVerifierAgreement, ClvDangerousArea) {
   check_agreement("plans/clv_dangerous_area.yaml", 2);

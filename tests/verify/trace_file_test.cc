@@ -16,13 +16,14 @@ std::string messages(const DiagnosticSink& sink) {
 }
 
 TEST(TraceFile, CounterexampleRoundTripsAndReplaysToItsMarking) {
-  const Verified v = verify_plan("plans/clv_standard.yaml", 2);
+  // clv_standard without its terminal declaration: the run into `stranded` is a counterexample.
+  const Verified v = verify_plan("tests/verify/data/stranded_undeclared.yaml", 2);
   const PropertyResult& e = v.get("effective");
   ASSERT_EQ(e.verdict, Verdict::kFails);
   const Counterexample cx = counterexample_of(v.space, e);
   TraceFile tf;
   tf.boats = 2;
-  tf.plan = "plans/clv_standard.yaml";
+  tf.plan = "tests/verify/data/stranded_undeclared.yaml";
   tf.property = e.name;
   tf.steps = cx.steps;
   tf.marking = cx.marking;
