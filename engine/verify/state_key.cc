@@ -40,7 +40,8 @@ class Ranks {
 };
 
 // Canonical bytes: unsigned numbers as LEB128 varints, signed ones zigzag-coded first, reals as
-// their 8 bytes, every list preceded by its length, so the encoding is injective.
+// their 8 bytes, every list preceded by its length, so the encoding is injective without
+// separators.
 class KeyWriter {
  public:
   explicit KeyWriter(std::string& out) : out_(out) { out_.clear(); }
@@ -63,7 +64,6 @@ class KeyWriter {
     std::memcpy(bytes, &v, sizeof v);
     out_.append(bytes, sizeof v);
   }
-  void mark(char c) { out_ += c; }
 
  private:
   std::string& out_;
@@ -123,7 +123,6 @@ void canonical_key(const RuntimeState& state, std::string& out) {
   w.num(live_instances);
   for (const InstanceState& s : state.instances) {
     if (!live(s)) continue;
-    w.mark('I');
     w.num(instances(s.id));
     w.snum(s.plan);
     w.num(instances(s.parent));
@@ -134,26 +133,21 @@ void canonical_key(const RuntimeState& state, std::string& out) {
     w.num(s.complete ? 1 : 0);
     w.num(s.places.size());
     for (const spn::PlaceState& p : s.places) {
-      w.mark('p');
       w.num(p.tokens.size());
       for (const spn::PlacedToken& t : p.tokens) {
         token(t.token);
         w.num(entries(t.entry));
       }
-      w.mark('e');
       w.num(p.entries.size());
       for (const spn::PlaceEntry& e : p.entries) {
         w.num(entries(e.id));
         w.snum(e.count);
         w.num(e.outputs.size());
         for (spn::OutputId o : e.outputs) w.num(outputs(o));
-        w.mark('/');
         w.num(e.proxies.size());
         for (spn::ProxyId q : e.proxies) w.snum(q);
-        w.mark(';');
       }
     }
-    w.mark('s');
     w.num(s.slots.size());
     for (const auto& slots : s.slots) {
       w.num(slots.size());
@@ -161,16 +155,12 @@ void canonical_key(const RuntimeState& state, std::string& out) {
         w.num(st.received ? 1 : 0);
         w.num(st.proxies.size());
         for (spn::ProxyId q : st.proxies) w.snum(q);
-        w.mark('/');
         w.num(st.tasks.size());
         for (spn::TaskId t : st.tasks) w.snum(t);
-        w.mark(';');
       }
     }
-    w.mark('a');
     w.num(s.armed.size());
     for (char a : s.armed) w.num(a ? 1 : 0);
-    w.mark('c');
     w.num(s.children.size());
     for (const spn::ChildRef& c : s.children) {
       w.snum(c.place);
@@ -178,7 +168,6 @@ void canonical_key(const RuntimeState& state, std::string& out) {
       w.num(instances(c.child));
       w.num(entries(c.entry));
     }
-    w.mark('r');
     w.num(s.returned.size());
     for (const spn::Token& t : s.returned) token(t);
     w.num(outputs(s.return_cause));
@@ -187,7 +176,6 @@ void canonical_key(const RuntimeState& state, std::string& out) {
   live_outputs.assign(state.outputs.begin(), state.outputs.end());
   std::sort(live_outputs.begin(), live_outputs.end(),
             [](const auto& a, const auto& b) { return a.first < b.first; });
-  w.mark('O');
   w.num(live_outputs.size());
   for (const auto& [id, info] : live_outputs) {
     w.num(outputs(id));
@@ -195,7 +183,6 @@ void canonical_key(const RuntimeState& state, std::string& out) {
     w.snum(info.place);
     w.num(entries(info.entry));
   }
-  w.mark('T');
   w.num(state.timers.size());
   for (const spn::Timer& t : state.timers) {
     w.real(t.due_s - state.now_s);  // time to go: absolute time is not part of the state
@@ -203,7 +190,6 @@ void canonical_key(const RuntimeState& state, std::string& out) {
     w.num(instances(t.instance));
     w.text(t.name);
   }
-  w.mark('Q');
   w.num(state.queue.size());
 }
 
