@@ -41,11 +41,18 @@ std::vector<std::string> marking_lines(const spn::Runtime& runtime) {
     if (s.status == spn::InstanceStatus::kRetired) continue;
     const spn::PlanModel& plan = lib.plans[static_cast<std::size_t>(s.plan)];
     const std::string name = plan.name + "#" + std::to_string(s.id);
-    if (s.status != spn::InstanceStatus::kRunning)
+    if (s.status != spn::InstanceStatus::kRunning) {
       out.push_back(name + ": " + spn::to_string(s.status));
+    }
     for (std::size_t p = 0; p < plan.places.size(); ++p) {
       const std::string text = runtime.marking_text(s.id, plan.places[p].name);
-      if (!text.empty()) out.push_back(name + "/" + plan.places[p].name + ": " + text);
+      if (text.empty()) continue;
+      std::string line = name;
+      line += "/";
+      line += plan.places[p].name;
+      line += ": ";
+      line += text;
+      out.push_back(std::move(line));
     }
   }
   return out;

@@ -249,9 +249,10 @@ PropertyResult check_resumable(const StateSpace& space,
   }
   for (const InterruptPlace& ip : interrupts) {
     std::string d = "interrupt place " + place_name(lib, ip.plan, ip.place) + " (boats from:";
-    for (int s : ip.sources)
-      d += " " +
-           lib.plans[static_cast<std::size_t>(ip.plan)].places[static_cast<std::size_t>(s)].name;
+    for (int s : ip.sources) {
+      d += " ";
+      d += lib.plans[static_cast<std::size_t>(ip.plan)].places[static_cast<std::size_t>(s)].name;
+    }
     d += checked.count(place_name(lib, ip.plan, ip.place)) ? "; returns checked)"
                                                            : "; no return reached)";
     r.details.push_back(std::move(d));

@@ -37,8 +37,9 @@ StepFacts facts_of(const spn::PlanLibrary& library, const std::vector<UnheardOut
           ret.parent_place = child.parent_place;
           // The tokens that entered its end place: the last marking record of this instance.
           for (std::size_t j = i; j-- > 0;) {
-            if (records[j].kind != RecordKind::kMarking || records[j].instance != r.instance)
+            if (records[j].kind != RecordKind::kMarking || records[j].instance != r.instance) {
               continue;
+            }
             for (const spn::Token& t : records[j].added) {
               if (t.kind == spn::TokenKind::kProxy) ret.proxies.push_back(t.proxy);
             }
@@ -215,9 +216,10 @@ std::uint64_t StateSpace::stored_bytes() const {
     b += sizeof f + f.fired.capacity() * sizeof(f.fired[0]) + f.returns.size() * 64;
     for (const std::string& d : f.dropped) b += d.capacity();
   }
+  using Places = std::vector<std::pair<int, int>>;
   for (const BoatPlaces& bp : boat_place_sets) {
-    b += sizeof bp;
-    for (const auto& w : bp) b += sizeof w + w.capacity() * sizeof(w[0]);
+    b += sizeof(BoatPlaces);  // the vectors' own headers, then what they hold
+    for (const Places& w : bp) b += sizeof(Places) + w.capacity() * sizeof(std::pair<int, int>);
   }
   return b + key_bytes;
 }
