@@ -10,13 +10,8 @@
 namespace flotilla::verify {
 namespace {
 
-std::vector<const Edge*> full_path(const StateSpace& space, const PropertyResult& result) {
-  std::vector<const Edge*> path = path_to(space, result.node);
-  if (result.edge >= 0) {
-    path.push_back(&space.nodes[static_cast<std::size_t>(result.node)]
-                        .edges[static_cast<std::size_t>(result.edge)]);
-  }
-  return path;
+std::vector<EnvironmentStep> full_path(const StateSpace& space, const PropertyResult& result) {
+  return steps_to(space, result.node, result.edge);
 }
 
 std::string dot_quoted(const std::string& s) {
@@ -46,11 +41,18 @@ std::vector<std::string> marking_lines(const spn::Runtime& runtime) {
     if (s.status == spn::InstanceStatus::kRetired) continue;
     const spn::PlanModel& plan = lib.plans[static_cast<std::size_t>(s.plan)];
     const std::string name = plan.name + "#" + std::to_string(s.id);
-    if (s.status != spn::InstanceStatus::kRunning)
+    if (s.status != spn::InstanceStatus::kRunning) {
       out.push_back(name + ": " + spn::to_string(s.status));
+    }
     for (std::size_t p = 0; p < plan.places.size(); ++p) {
       const std::string text = runtime.marking_text(s.id, plan.places[p].name);
-      if (!text.empty()) out.push_back(name + "/" + plan.places[p].name + ": " + text);
+      if (text.empty()) continue;
+      std::string line = name;
+      line += "/";
+      line += plan.places[p].name;
+      line += ": ";
+      line += text;
+      out.push_back(std::move(line));
     }
   }
   return out;
@@ -60,10 +62,10 @@ Counterexample counterexample_of(const StateSpace& space, const PropertyResult& 
   Counterexample cx;
   if (!has_counterexample(result)) return cx;
   spn::Runtime rt = make_runtime(space.library, space.options);
-  for (const Edge* e : full_path(space, result)) {
-    cx.step_text.push_back(describe_step(*space.library, rt.snapshot(), e->step));
-    cx.steps.push_back(e->step);
-    apply_step(rt, e->step);
+  for (const EnvironmentStep& step : full_path(space, result)) {
+    cx.step_text.push_back(describe_step(*space.library, rt.state(), step));
+    cx.steps.push_back(step);
+    apply_step(rt, step);
   }
   cx.marking = marking_lines(rt);
   return cx;
@@ -90,7 +92,7 @@ std::string counterexample_dot(const StateSpace& space, const PropertyResult& re
   bool with_marking = false;
   if (has_counterexample(result)) {
     spn::Runtime rt = make_runtime(space.library, space.options);
-    for (const Edge* e : full_path(space, result)) apply_step(rt, e->step);
+    for (const EnvironmentStep& step : full_path(space, result)) apply_step(rt, step);
     // The newest live instance of the drawn plan (the root's instance 1 for the root plan).
     const spn::RuntimeState state = rt.snapshot();
     spn::InstanceId inst = 0;
