@@ -542,6 +542,7 @@ void Renderer::Impl::build_hud(const SceneState& s) {
     lines.emplace_back(op, kText);
     if (!s.last_operator_action.empty())
       lines.emplace_back("  last: " + s.last_operator_action, kDim);
+    if (!s.help_queue.empty()) lines.emplace_back(s.help_queue, kText);
   }
   for (const auto& [plan, status] : s.plans)
     lines.emplace_back("plan " + plan + ": " + status, kText);

@@ -96,6 +96,7 @@ void SceneStateCursor::restart(const sim::Trace& trace) {
   incidents_.clear();
   operator_clicks_ = 0;
   last_operator_action_.clear();
+  help_ = {};
   plans_.clear();
   plan_places_.clear();
 }
@@ -148,6 +149,17 @@ void SceneStateCursor::apply(const sim::MissionRecord& m) {
             it->second = status;
           }
         }
+        if constexpr (std::is_base_of_v<sim::HelpRequestRef, T>) help_.any = true;
+        if constexpr (std::is_same_v<T, sim::HelpJoined>) {
+          help_.waiting.emplace_back(p.request, p.boat + " " + p.type);
+        } else if constexpr (std::is_same_v<T, sim::HelpServed>) {
+          ++help_.served;
+          std::erase_if(help_.waiting, [&](const auto& w) { return w.first == p.request; });
+        } else if constexpr (std::is_same_v<T, sim::HelpBalked>) {
+          ++help_.balked;
+        } else if constexpr (std::is_same_v<T, sim::HelpFailed>) {
+          ++help_.failed;
+        }
         // locations and spn records change nothing on screen.
       },
       m.payload);
@@ -199,6 +211,28 @@ SceneState SceneStateCursor::at(const sim::Trace& trace, double time_s, double t
   }
   s.operator_clicks = operator_clicks_;
   s.last_operator_action = last_operator_action_;
+  if (help_.any) {
+    s.help_queue = "help queue: ";
+    s.help_queue += std::to_string(help_.waiting.size());
+    s.help_queue += " waiting";
+    std::string names;
+    for (const auto& w : help_.waiting) {
+      if (!names.empty()) names += ", ";
+      names += w.second;
+    }
+    if (!names.empty()) {
+      s.help_queue += " (";
+      s.help_queue += names;
+      s.help_queue += ")";
+    }
+    const std::pair<int, const char*> counts[] = {
+        {help_.served, " served"}, {help_.balked, " balked"}, {help_.failed, " failed"}};
+    for (const auto& [n, what] : counts) {
+      s.help_queue += ", ";
+      s.help_queue += std::to_string(n);
+      s.help_queue += what;
+    }
+  }
   s.plans = plans_;
   s.plan_places = plan_places_;
   s.mission = next_ > 0;

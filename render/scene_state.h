@@ -36,6 +36,9 @@ struct SceneState {
   std::vector<std::string> incidents;  // active incidents, oldest first ("battery_pullout alpha")
   int operator_clicks = 0;             // clicks of every operator action so far
   std::string last_operator_action;    // "" when none
+  // The operator's help queue ("help queue: 2 waiting (bravo battery_recharge, ...), 3 served,
+  // 1 balked, 0 failed"); "" when the trace has no help records.
+  std::string help_queue;
   std::vector<std::pair<std::string, std::string>> plans;  // plan name -> running/completed/...
   std::vector<std::pair<std::string, int>> plan_places;    // "plan/place" -> tokens (latest)
   bool mission = false;  // the trace has mission records (up to t)
@@ -74,6 +77,11 @@ class SceneStateCursor {
   std::vector<Incident> incidents_;
   int operator_clicks_ = 0;
   std::string last_operator_action_;
+  struct HelpCounts {
+    bool any = false;
+    std::vector<std::pair<int, std::string>> waiting;  // request -> "boat type", in join order
+    int served = 0, balked = 0, failed = 0;
+  } help_;
   std::vector<std::pair<std::string, std::string>> plans_;
   std::vector<std::pair<std::string, int>> plan_places_;
 };

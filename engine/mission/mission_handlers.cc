@@ -175,6 +175,7 @@ void MissionRun::register_handlers(RunIndex run) {
 
 bool MissionRun::order_waits(BoatIndex boat, RunIndex run) const {
   const BoatMission& m = boat_mission(boat);
+  if (m.help_hold) return true;  // waiting for the operator (mission.help_queue)
   // At the dock until its battery is swapped, whichever plan sends it away.
   if (std::any_of(swaps_.begin(), swaps_.end(),
                   [&](const PendingSwap& s) { return s.boat == boat; })) {

@@ -8,6 +8,7 @@
 
 #include "engine/core/file_io.h"
 #include "engine/core/rng.h"
+#include "engine/mission/help_queue_loader.h"
 #include "engine/planning/location_generator.h"
 #include "engine/planning/path_planner.h"
 #include "engine/spn/catalogue.h"
@@ -549,6 +550,14 @@ MissionSpec read_mission(const LayeredValue& v, world::ScenarioSpec& s, Diagnost
     ms.recharge_plan_path = plan_path(m, "recharge_plan", "recharge.yaml", base);
   }
   read_station(m.get("station"), s.world, sink, ms);
+  ms.help_queue = read_help_queue(m.get("help_queue"), static_cast<int>(s.boats.size()), sink);
+  if (m.get("help_queue").defined() && is_standard(ms.execution)) {
+    sink.error(m.get("help_queue").where(),
+               "mission.help_queue needs an interrupt execution model (interrupt or "
+               "interrupt_reassign)",
+               "the standard models abort the whole plan for an incident: there is no one boat "
+               "to serve");
+  }
   if (ms.alarms.count > 0 && s.world.assembly_points.empty()) {
     sink.error(m.where(), "mission: a general alarm needs an assembly point",
                "add world.assembly_points");

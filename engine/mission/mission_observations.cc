@@ -47,11 +47,18 @@ void MissionRun::handle_sim_events() {
         observe(boat, "BatteryLow", {{"level", spn::Value::real(e.as<sim::BatteryLevel>().level)}});
         break;
       case sim::SimEventKind::kBatteryCritical:
-        operator_->on_battery_critical(boat);
+        // With the help queue the boat asks (a pull-out once served); scheduled pull-outs
+        // (battery_pullout.count) stay the operator's own.
+        if (help_desk_ && spec_.pullout.enabled && spec_.pullout.count == 0) {
+          if (!operator_->pullout_pending(boat)) request_help(boat, HelpType::kBatteryRecharge);
+        } else {
+          operator_->on_battery_critical(boat);
+        }
         observe(boat, "BatteryCritical",
                 {{"level", spn::Value::real(e.as<sim::BatteryLevel>().level)}});
         break;
       case sim::SimEventKind::kBatteryEmpty:
+        if (help_desk_) help_desk_->on_battery_empty(boat);
         // Flat before the dock (not waiting for a swap there): the plan cannot complete.
         if (!m.stranded && std::none_of(swaps_.begin(), swaps_.end(),
                                         [&](const PendingSwap& s) { return s.boat == boat; })) {
@@ -120,13 +127,18 @@ void MissionRun::observe_positions() {
               {{"area", spn::Value::string(area.name)}});
       if (spec_.dangerous_area && spec_.dangerous_area->area == area.name) {
         operator_->on_area(b, in);
+        if (in && help_desk_) request_help(b, HelpType::kDangerousArea);
       }
     }
     if (world.base_station) {
       const double d = (here - world.base_station->position_m).norm();
       const bool out = d > world.base_station->radio_range_m;
-      if (out && !m.out_of_range) observe(b, "SignalLow", {{"distance_m", spn::Value::real(d)}});
+      const bool left_range = out && !m.out_of_range;
       m.out_of_range = out;
+      if (left_range) {
+        observe(b, "SignalLow", {{"distance_m", spn::Value::real(d)}});
+        if (help_desk_) request_help(b, HelpType::kLosingConnection);
+      }
     }
   }
 }

@@ -77,6 +77,7 @@ MissionStats MissionRun::stats() const {
   s.max_inside = operator_->max_inside();
   s.inside_at_intervention = operator_->inside_at_intervention();
   for (BoatIndex b : stranded_) s.stranded_boats.push_back(boat_name(b));
+  if (help_desk_) s.help_queue = help_desk_->stats();
   for (int b = 0; b < boat_count(); ++b) {
     const BoatMission& m = boat(BoatIndex{b});
     BoatMissionStats bs;

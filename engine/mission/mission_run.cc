@@ -46,6 +46,10 @@ MissionRun::MissionRun(sim::Simulation& sim, const MissionScenario& scenario)
   const std::uint64_t seed = sim.scenario().sim.seed;
   operator_ = std::make_unique<SimulatedOperator>(spec_, *this, schedule_alarms(spec_.alarms, seed),
                                                   schedule_pullouts(spec_.pullout, seed));
+  if (spec_.help_queue) {
+    help_desk_ = std::make_unique<HelpDesk>(*spec_.help_queue, *this, seed);
+    operator_->set_help_desk(help_desk_.get());
+  }
   make_run(spec_.plan_path, scenario.plan, {});
   sim.set_control_hook(this);
   sim.add_observer(this);
@@ -127,6 +131,7 @@ void MissionRun::on_control_tick(sim::Simulation& /*sim*/) {
   join_due_boats();
   handle_sim_events();
   observe_positions();
+  if (help_desk_) serve_help_requests();
   run_recharges();
   advance_runtimes();
   check_finished_runs();

@@ -19,6 +19,7 @@
 
 #include "engine/mission/agent_services.h"
 #include "engine/mission/boat_mission.h"
+#include "engine/mission/help_queue.h"
 #include "engine/mission/mission_control.h"
 #include "engine/mission/mission_ids.h"
 #include "engine/mission/mission_loader.h"
@@ -55,6 +56,8 @@ class MissionRun : public sim::ControlHook, public sim::StepObserver, public Mis
   const BoatMission& boat_mission(BoatIndex boat) const { return boats_.at(boat.slot()); }
   int boat_count() const { return static_cast<int>(boats_.size()); }
   const SimulatedOperator& simulated_operator() const { return *operator_; }
+  // The operator's help queue (null without mission.help_queue).
+  const HelpDesk* help_desk() const { return help_desk_.get(); }
   const LocationIndex& locations() const { return *locations_; }
   const BoatProxy& proxy(BoatIndex b) const { return boat(b).proxy; }
   const planning::PathPlanner& planner() const { return *planner_; }
@@ -116,6 +119,12 @@ class MissionRun : public sim::ControlHook, public sim::StepObserver, public Mis
   void announce_conditions(RunIndex run);
   void reply_arrival(const std::optional<ArrivalReply>& reply, BoatIndex boat);
   static spn::InputEvent proxy_reply(const char* cls, spn::OutputId cause, spn::ProxyId proxy);
+  // mission_help.cc: the help queue. The boat raises a request and decides; a joined boat holds
+  // station (its orders wait) until every request of it is served, then goes on.
+  void request_help(BoatIndex boat, HelpType type);
+  void serve_help_requests();
+  void hold_for_help(BoatIndex boat);
+  void release_help_hold(BoatIndex boat);
   // mission_handlers.cc: the output events of a plan run.
   void register_handlers(RunIndex run);
   // Carries out `order` from `run` for `boat` now, or (order_waits) once its battery is swapped
@@ -139,6 +148,7 @@ class MissionRun : public sim::ControlHook, public sim::StepObserver, public Mis
   std::unique_ptr<LocationIndex> locations_;
   std::unique_ptr<AgentServices> services_;
   std::unique_ptr<SimulatedOperator> operator_;
+  std::unique_ptr<HelpDesk> help_desk_;
   std::vector<BoatMission> boats_;  // by boat
   PlanRuns runs_;
   std::vector<BoatIndex> joined_;  // in join order

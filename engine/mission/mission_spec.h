@@ -10,6 +10,7 @@
 
 #include "engine/core/diagnostics.h"
 #include "engine/core/geometry.h"
+#include "engine/mission/help_queue_spec.h"
 #include "engine/planning/allocation.h"
 
 namespace flotilla::mission {
@@ -113,6 +114,8 @@ struct MissionSpec {
   PulloutSpec pullout;
   std::optional<DangerousAreaSpec> dangerous_area;
   std::optional<StationSpec> station;
+  // The operator as chapter 6's single server (absent: the instant, unlimited responder).
+  std::optional<HelpQueueSpec> help_queue;
   SourceLocation where;  // of the mission section
 };
 

@@ -2,6 +2,7 @@
 // mission_summary.h.
 #pragma once
 
+#include <array>
 #include <map>
 #include <optional>
 #include <string>
@@ -17,6 +18,16 @@ struct BoatMissionStats {
   double idle_s = 0.0;  // not travelling (stopped, drifting, holding) before the plan finished
   int recharges = 0;
   bool stranded = false;  // its battery emptied away from a station
+};
+
+// The help queue's figures (mission.help_queue; by type in Table 6.1's order: battery_recharge,
+// dangerous_area, losing_connection).
+struct HelpQueueStats {
+  int requests = 0, joins = 0, balks = 0, failures = 0, served = 0;
+  double total_wait_s = 0.0;     // sum over served requests of service start - request
+  double total_sojourn_s = 0.0;  // sum of service end - request (the thesis' waiting time)
+  int max_queue = 0;             // the most requests in the operator's system at once
+  std::array<int, 3> requests_by_type{}, balks_by_type{}, failures_by_type{};
 };
 
 struct MissionStats {
@@ -37,6 +48,7 @@ struct MissionStats {
   std::vector<int> inside_at_intervention;  // boats inside at each of those incidents
   std::vector<std::string> stranded_boats;  // boats whose battery emptied away from a station
   std::vector<BoatMissionStats> boats;
+  std::optional<HelpQueueStats> help_queue;                        // with mission.help_queue only
   std::vector<std::pair<std::string, std::string>> final_marking;  // "plan/place" -> tokens
 };
 

@@ -21,25 +21,40 @@ nlohmann::ordered_json mission_summary_to_json(const MissionStats& s) {
   // A run that did not complete has no completion time (null), never 0 s.
   const nlohmann::ordered_json completion =
       s.completion_time_s ? nlohmann::ordered_json(*s.completion_time_s) : nullptr;
-  return {{"plan", s.plan},
-          {"execution", s.execution},
-          {"plan_completed", s.plan_completed},
-          {"completion_time_s", completion},
-          {"locations", s.locations},
-          {"locations_visited", s.locations_visited},
-          {"operator_clicks", s.operator_clicks},
-          {"clicks_by_action", clicks},
-          {"recharges", s.recharges},
-          {"pullouts_begun", s.pullouts_begun},
-          {"alarms", s.alarms},
-          {"plan_starts", s.plan_starts},
-          {"danger_incidents", s.danger_incidents},
-          {"max_inside", s.max_inside},
-          {"inside_at_intervention", s.inside_at_intervention},
-          {"stranded", static_cast<int>(s.stranded_boats.size())},
-          {"stranded_boats", s.stranded_boats},
-          {"boats", boats},
-          {"final_marking", marking}};
+  nlohmann::ordered_json out = {{"plan", s.plan},
+                                {"execution", s.execution},
+                                {"plan_completed", s.plan_completed},
+                                {"completion_time_s", completion},
+                                {"locations", s.locations},
+                                {"locations_visited", s.locations_visited},
+                                {"operator_clicks", s.operator_clicks},
+                                {"clicks_by_action", clicks},
+                                {"recharges", s.recharges},
+                                {"pullouts_begun", s.pullouts_begun},
+                                {"alarms", s.alarms},
+                                {"plan_starts", s.plan_starts},
+                                {"danger_incidents", s.danger_incidents},
+                                {"max_inside", s.max_inside},
+                                {"inside_at_intervention", s.inside_at_intervention},
+                                {"stranded", static_cast<int>(s.stranded_boats.size())},
+                                {"stranded_boats", s.stranded_boats},
+                                {"boats", boats},
+                                {"final_marking", marking}};
+  if (s.help_queue) {  // only with mission.help_queue: other summaries are unchanged
+    const HelpQueueStats& h = *s.help_queue;
+    out["help_queue"] = {{"requests", h.requests},
+                         {"joins", h.joins},
+                         {"balks", h.balks},
+                         {"failures", h.failures},
+                         {"served", h.served},
+                         {"total_wait_s", h.total_wait_s},
+                         {"total_sojourn_s", h.total_sojourn_s},
+                         {"max_queue", h.max_queue},
+                         {"requests_by_type", h.requests_by_type},
+                         {"balks_by_type", h.balks_by_type},
+                         {"failures_by_type", h.failures_by_type}};
+  }
+  return out;
 }
 
 std::string mission_summary_text(const MissionStats& s) {
@@ -62,6 +77,15 @@ std::string mission_summary_text(const MissionStats& s) {
     std::snprintf(buf, sizeof buf,
                   "    %-12s %3d locations visited, idle %7.1f s, %d recharges%s\n", b.name.c_str(),
                   b.locations_visited, b.idle_s, b.recharges, b.stranded ? ", stranded" : "");
+    out += buf;
+  }
+  if (s.help_queue) {
+    const HelpQueueStats& h = *s.help_queue;
+    std::snprintf(buf, sizeof buf,
+                  "    help queue: %d requests, %d joined, %d balked, %d failed, %d served, "
+                  "wait %.1f s, sojourn %.1f s, longest queue %d\n",
+                  h.requests, h.joins, h.balks, h.failures, h.served, h.total_wait_s,
+                  h.total_sojourn_s, h.max_queue);
     out += buf;
   }
   if (!s.final_marking.empty()) {

@@ -72,6 +72,28 @@ bool SimulatedOperator::due(double seen_s) const {
   return control_.now_s() >= seen_s + spec_.op.reaction_delay_s - 1e-9;
 }
 
+bool SimulatedOperator::ready(const Pullout& p) const {
+  if (p.help_request) return help_desk_ && help_desk_->served(*p.help_request);
+  return due(p.seen_s);
+}
+
+void SimulatedOperator::on_help_joined(BoatIndex boat, HelpType type, int request) {
+  if (type == HelpType::kBatteryRecharge) {
+    Pullout p;
+    p.boat = boat;
+    p.seen_s = control_.now_s();
+    p.help_request = request;
+    pullouts_.push_back(p);
+  } else if (type == HelpType::kDangerousArea) {
+    danger_requests_.push_back({boat, request, false});
+  }
+}
+
+bool SimulatedOperator::pullout_pending(BoatIndex boat) const {
+  return std::any_of(pullouts_.begin(), pullouts_.end(),
+                     [&](const Pullout& p) { return p.boat == boat && !p.over; });
+}
+
 void SimulatedOperator::act(sim::OperatorActionKind action, int clicks,
                             std::optional<BoatIndex> boat, const std::string& argument) {
   clicks_ += clicks;
@@ -373,7 +395,7 @@ bool SimulatedOperator::pull_out(Pullout& p) {
 bool SimulatedOperator::handle_pullouts() {
   schedule_due_pullouts();
   for (Pullout& p : pullouts_) {
-    if (p.handled || !due(p.seen_s)) continue;
+    if (p.handled || !ready(p)) continue;
     // A boat whose tour is done is not pulled out: it waits, holding station (docs).
     if (control_.locations_left(p.boat) == 0) continue;
     // One pull-out per round: the interrupt models pass the station through the run's one global
@@ -385,8 +407,61 @@ bool SimulatedOperator::handle_pullouts() {
   return false;
 }
 
+bool SimulatedOperator::danger_over() {
+  if (!danger_active_) return false;
+  const std::vector<BoatIndex> executing = control_.boats_in_place(kMainRun, kExecutePlace);
+  bool all_back = true;
+  for (BoatIndex b : traversing_) {
+    all_back = all_back && std::find(executing.begin(), executing.end(), b) != executing.end();
+  }
+  if (!all_back && control_.run_active(kMainRun)) return false;
+  traversing_.clear();
+  danger_active_ = false;
+  incident(false, sim::IncidentKind::kDangerousArea, {}, danger_count_);
+  return true;
+}
+
+bool SimulatedOperator::handle_danger_requests() {
+  danger_over();
+  const auto offer = proxy_offers_.find({kMainRun, kDangerInterrupt});
+  const std::vector<BoatIndex> executing = control_.boats_in_place(kMainRun, kExecutePlace);
+  std::vector<spn::ProxyId> proxies;
+  std::vector<BoatIndex> sent;
+  for (DangerRequest& r : danger_requests_) {
+    if (r.acted || !help_desk_->served(r.request)) continue;
+    r.acted = true;
+    // Served after it left the area, or while the plan has it elsewhere: nothing to traverse.
+    if (!control_.run_active(kMainRun) || !inside_.contains(r.boat) ||
+        std::find(executing.begin(), executing.end(), r.boat) == executing.end() ||
+        traversing_.contains(r.boat) || offer == proxy_offers_.end()) {
+      continue;
+    }
+    const bool more_allowed =
+        spec_.dangerous_area->count == 0 || danger_count_ < spec_.dangerous_area->count;
+    if (!danger_active_ && !more_allowed) continue;
+    sent.push_back(r.boat);
+    proxies.push_back(control_.proxy_of(kMainRun, r.boat));
+  }
+  if (proxies.empty()) return false;
+  if (!danger_active_) {
+    danger_active_ = true;
+    inside_at_intervention_.push_back(static_cast<int>(inside_.size()));
+    incident(true, sim::IncidentKind::kDangerousArea, {}, ++danger_count_);
+  }
+  spn::InputEvent ev = named("ProxyInterruptReceived", kDangerInterrupt);
+  ev.cause = offer->second;
+  ev.relevant_proxies = proxies;
+  control_.post(kMainRun, std::move(ev));
+  act(sim::OperatorActionKind::kTriggerInterrupt,
+      spec_.op.clicks_per_button + static_cast<int>(proxies.size()) * spec_.op.clicks_per_boat, {},
+      kDangerInterrupt);
+  traversing_.insert(sent.begin(), sent.end());
+  return true;
+}
+
 bool SimulatedOperator::handle_danger() {
   if (!spec_.dangerous_area) return false;
+  if (help_desk_) return handle_danger_requests();
   const int button = spec_.op.clicks_per_button;
   std::vector<BoatIndex> moving_inside;
   for (BoatIndex b : inside_) {

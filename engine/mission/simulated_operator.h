@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/mission/help_queue.h"
 #include "engine/mission/mission_control.h"
 #include "engine/mission/mission_spec.h"
 #include "engine/spn/event.h"
@@ -57,6 +58,14 @@ class SimulatedOperator {
   void on_recharged(BoatIndex boat);
   void on_area(BoatIndex boat, bool inside);
   void on_run_finished(RunIndex run);
+  // --- The help queue (mission.help_queue): the operator acts on a joined request only once the
+  // desk has served it; the service time replaces the reaction delay. Battery requests become
+  // pull-outs, dangerous-area requests the boat's traversal interrupt (losing connection needs
+  // no action: the boat goes on once served).
+  void set_help_desk(const HelpDesk* desk) { help_desk_ = desk; }
+  void on_help_joined(BoatIndex boat, HelpType type, int request);
+  // The boat has a pull-out waiting or under way (a new battery request is not raised then).
+  bool pullout_pending(BoatIndex boat) const;
 
   // Acts on everything due now. Returns true when it did something (the caller then lets the plan
   // runtimes process what it posted and calls again).
@@ -90,9 +99,16 @@ class SimulatedOperator {
     int number = 0;                        // its incident's number (from 1) once pulled out
     bool over = false;                     // the battery is full again
     std::optional<RunIndex> recharge_run;  // standard models
+    std::optional<int> help_request;       // with the help queue: acted on once served
+  };
+  struct DangerRequest {
+    BoatIndex boat;
+    int request = 0;
+    bool acted = false;
   };
 
   bool due(double seen_s) const;
+  bool ready(const Pullout& p) const;  // due, or served by the help desk
   void act(sim::OperatorActionKind action, int clicks, std::optional<BoatIndex> boat = {},
            const std::string& argument = "");
   void incident(bool begins, sim::IncidentKind kind, std::optional<BoatIndex> boat, int number);
@@ -104,6 +120,8 @@ class SimulatedOperator {
   bool progress_reached(double fraction) const;
   void schedule_due_pullouts();
   bool handle_danger();
+  bool handle_danger_requests();  // with the help queue: one boat at a time, once served
+  bool danger_over();             // ends the incident when every boat sent through is back
   bool handle_station();
   bool maybe_restart();
   std::vector<BoatIndex> available_boats() const;
@@ -134,6 +152,8 @@ class SimulatedOperator {
   std::vector<int> inside_at_intervention_;
   double alarm_free_from_s_ = 0.0;  // progress-relative alarms: the next starts no earlier
   std::map<std::string, int> by_action_;
+  const HelpDesk* help_desk_ = nullptr;
+  std::vector<DangerRequest> danger_requests_;
 };
 
 }  // namespace flotilla::mission

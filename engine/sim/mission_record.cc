@@ -41,7 +41,12 @@ constexpr std::array<MissionRecordKind, kMissionRecordKinds> kKinds = {
     MissionRecordKind::kBoatState,
     MissionRecordKind::kPlanMarking,
     MissionRecordKind::kPlanStatus,
-    MissionRecordKind::kSpn};
+    MissionRecordKind::kSpn,
+    MissionRecordKind::kHelpRequest,
+    MissionRecordKind::kHelpJoin,
+    MissionRecordKind::kHelpBalk,
+    MissionRecordKind::kHelpFail,
+    MissionRecordKind::kHelpServed};
 
 // A record's fields as the file has them.
 struct Flat {
@@ -68,6 +73,8 @@ Flat flatten(const MissionPayload& payload) {
           return {{}, {}, 0.0, p.places};
         } else if constexpr (std::is_same_v<T, PlanStatusChanged>) {
           return {{}, p.plan, static_cast<double>(static_cast<int>(p.status)), {}};
+        } else if constexpr (std::is_base_of_v<HelpRequestRef, T>) {
+          return {p.boat, p.type, static_cast<double>(p.request), {}};
         } else {
           static_assert(std::is_same_v<T, SpnRuntimeRecord>);
           return {{}, p.json, 0.0, {}};
@@ -111,6 +118,11 @@ OperatorAction parse_action(const json& j, const std::string& kind, const Flat& 
   a.boat = f.boat;
   a.clicks = integer(j, kind, f.value);
   return a;
+}
+
+HelpRequestRef help_ref(const json& j, const std::string& kind, const Flat& f) {
+  if (f.boat.empty() || f.detail.empty()) fail(j, kind, "needs a boat and a request type");
+  return {f.boat, f.detail, integer(j, kind, f.value)};
 }
 
 }  // namespace
@@ -222,6 +234,16 @@ const char* to_string(MissionRecordKind k) {
       return "plan_status";
     case MissionRecordKind::kSpn:
       return "spn";
+    case MissionRecordKind::kHelpRequest:
+      return "help_request";
+    case MissionRecordKind::kHelpJoin:
+      return "help_join";
+    case MissionRecordKind::kHelpBalk:
+      return "help_balk";
+    case MissionRecordKind::kHelpFail:
+      return "help_fail";
+    case MissionRecordKind::kHelpServed:
+      return "help_served";
   }
   return "?";
 }
@@ -241,6 +263,22 @@ json mission_record_to_json(const MissionRecord& r) {
     for (const auto& [place, tokens] : f.places) places.push_back(json::array({place, tokens}));
     j["places"] = std::move(places);
   }
+  std::visit(
+      [&j](const auto& p) {
+        using T = std::decay_t<decltype(p)>;
+        if constexpr (std::is_same_v<T, HelpRequested>) {
+          j["queue_length"] = p.queue_length;
+          j["tasks_left"] = p.tasks_left;
+        } else if constexpr (std::is_same_v<T, HelpJoined>) {
+          j["position"] = p.position;
+        } else if constexpr (std::is_same_v<T, HelpFailed>) {
+          j["cause"] = p.cause;
+        } else if constexpr (std::is_same_v<T, HelpServed>) {
+          j["wait_s"] = p.wait_s;
+          j["service_s"] = p.service_s;
+        }
+      },
+      r.payload);
   return j;
 }
 
@@ -293,6 +331,23 @@ std::optional<MissionRecord> mission_record_from_json(const json& j) {
     }
     case MissionRecordKind::kSpn:
       r.payload = SpnRuntimeRecord{f.detail};
+      break;
+    case MissionRecordKind::kHelpRequest:
+      r.payload = HelpRequested{help_ref(j, k, f), j.at("queue_length").get<int>(),
+                                j.at("tasks_left").get<int>()};
+      break;
+    case MissionRecordKind::kHelpJoin:
+      r.payload = HelpJoined{help_ref(j, k, f), j.at("position").get<int>()};
+      break;
+    case MissionRecordKind::kHelpBalk:
+      r.payload = HelpBalked{help_ref(j, k, f)};
+      break;
+    case MissionRecordKind::kHelpFail:
+      r.payload = HelpFailed{help_ref(j, k, f), j.at("cause").get<std::string>()};
+      break;
+    case MissionRecordKind::kHelpServed:
+      r.payload = HelpServed{help_ref(j, k, f), j.at("wait_s").get<double>(),
+                             j.at("service_s").get<double>()};
       break;
   }
   return r;

@@ -108,9 +108,48 @@ struct SpnRuntimeRecord {
   friend bool operator==(const SpnRuntimeRecord&, const SpnRuntimeRecord&) = default;
 };
 
+// --- The help queue (mission.help_queue, docs/balking.md): one request of a boat to the
+// operator, by its number (from 1), and what became of it. The file writes `detail` = the type,
+// `value` = the request number and the kind's own fields below.
+struct HelpRequestRef {
+  std::string boat;
+  std::string type;  // "battery_recharge", "dangerous_area", "losing_connection"
+  int request = 0;
+  friend bool operator==(const HelpRequestRef&, const HelpRequestRef&) = default;
+};
+// `help_request`: raised; what the boat saw when it decided (`queue_length`, `tasks_left`).
+struct HelpRequested : HelpRequestRef {
+  int queue_length = 0;  // requests in the operator's system (waiting + in service), N_q
+  int tasks_left = 0;    // locations left on its path
+  friend bool operator==(const HelpRequested&, const HelpRequested&) = default;
+};
+// `help_join`: it joined the queue at `position` (N_q + 1).
+struct HelpJoined : HelpRequestRef {
+  int position = 0;
+  friend bool operator==(const HelpJoined&, const HelpJoined&) = default;
+};
+// `help_balk`: it did not join.
+struct HelpBalked : HelpRequestRef {
+  friend bool operator==(const HelpBalked&, const HelpBalked&) = default;
+};
+// `help_fail`: a balked request failed: `cause` "sampled" (the type's p_fail) or
+// "battery_empty" (a battery request's boat ran flat).
+struct HelpFailed : HelpRequestRef {
+  std::string cause;
+  friend bool operator==(const HelpFailed&, const HelpFailed&) = default;
+};
+// `help_served`: its service ended; `wait_s` in the queue before it, `service_s` its length (the
+// sojourn is their sum).
+struct HelpServed : HelpRequestRef {
+  double wait_s = 0.0;
+  double service_s = 0.0;
+  friend bool operator==(const HelpServed&, const HelpServed&) = default;
+};
+
 using MissionPayload =
     std::variant<LocationsAnnounced, LocationVisited, OperatorAction, IncidentBegin, IncidentEnd,
-                 BoatStateChanged, PlanMarking, PlanStatusChanged, SpnRuntimeRecord>;
+                 BoatStateChanged, PlanMarking, PlanStatusChanged, SpnRuntimeRecord, HelpRequested,
+                 HelpJoined, HelpBalked, HelpFailed, HelpServed>;
 
 // The record kinds, in MissionPayload order (a record's kind is its payload's type).
 enum class MissionRecordKind {
@@ -123,10 +162,16 @@ enum class MissionRecordKind {
   kPlanMarking,
   kPlanStatus,
   kSpn,
+  kHelpRequest,
+  kHelpJoin,
+  kHelpBalk,
+  kHelpFail,
+  kHelpServed,
 };
-inline constexpr std::size_t kMissionRecordKinds = 9;
+inline constexpr std::size_t kMissionRecordKinds = 14;
 static_assert(std::variant_size_v<MissionPayload> == kMissionRecordKinds);
-// The kind names of the file: "locations", "location_visited", ..., "spn".
+// The kind names of the file: "locations", "location_visited", ..., "spn", "help_request", ...,
+// "help_served".
 const char* to_string(MissionRecordKind k);
 std::optional<MissionRecordKind> mission_record_kind_from_string(const std::string& name);
 

@@ -47,7 +47,9 @@ TEST(MissionTrace, EveryRecordReadsBackToItsOwnLine) {
     EXPECT_EQ(sim::mission_record_to_json(trace.mission[i]).dump(), mission[i]);
     kinds.insert(trace.mission[i].kind());
   }
-  EXPECT_EQ(kinds.size(), sim::kMissionRecordKinds) << "lake_incidents writes every kind";
+  // Every kind but the five of the help queue (lake_incidents has none; their round trip is
+  // tests/mission/help_queue_test.cc).
+  EXPECT_EQ(kinds.size(), sim::kMissionRecordKinds - 5) << "lake_incidents writes every kind";
 }
 
 }  // namespace
