@@ -124,7 +124,9 @@ void HelpDesk::start_next(double now) {
   if (in_service_ || queue_.empty()) return;
   const queueing::Request r = queue_.pop_next();
   in_service_ = static_cast<int>(r.sequence);
-  service_started_s_ = now;
+  // A request raised after the previous service ended (within the same control period) starts
+  // when it was raised, not before.
+  service_started_s_ = std::max(now, r.arrival_s);
 }
 
 std::vector<ServedHelp> HelpDesk::advance() {

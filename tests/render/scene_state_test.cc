@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "tests/render/render_fixtures.h"
 
 namespace flotilla::render {
@@ -33,6 +35,26 @@ TEST(SceneState, IncidentsOperatorClicksAndPlans) {
   EXPECT_EQ(s.boats[0].state_text, "visiting");
   EXPECT_EQ(s.boats[1].state_text, "recharging");
   EXPECT_TRUE(make_scene_state(t, 14.0, 10).incidents.empty());
+}
+
+TEST(SceneState, HelpQueueLineCountsWaitingServedBalkedAndFailed) {
+  sim::Trace t = testing::small_trace();
+  EXPECT_EQ(make_scene_state(t, 10.0, 10).help_queue, "") << "no help records: no line";
+  auto add = [&t](double time_s, sim::MissionPayload p) {
+    t.mission.push_back(sim::MissionRecord{0, time_s, std::move(p)});
+    std::stable_sort(t.mission.begin(), t.mission.end(),
+                     [](const auto& a, const auto& b) { return a.time_s < b.time_s; });
+  };
+  add(2.0, sim::HelpJoined{{"blue", "battery_recharge", 1}, 1});
+  add(2.0, sim::HelpJoined{{"red", "losing_connection", 2}, 2});
+  add(3.0, sim::HelpBalked{{"red", "dangerous_area", 3}});
+  add(3.0, sim::HelpFailed{{"red", "dangerous_area", 3}, "sampled"});
+  add(5.0, sim::HelpServed{{"blue", "battery_recharge", 1}, 0.0, 3.0});
+  EXPECT_EQ(make_scene_state(t, 2.5, 10).help_queue,
+            "help queue: 2 waiting (blue battery_recharge, red losing_connection), 0 served, 0 "
+            "balked, 0 failed");
+  EXPECT_EQ(make_scene_state(t, 6.0, 10).help_queue,
+            "help queue: 1 waiting (red losing_connection), 1 served, 1 balked, 1 failed");
 }
 
 TEST(SceneState, WithoutMissionRecordsTheModeIsShown) {
