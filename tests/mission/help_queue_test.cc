@@ -312,6 +312,43 @@ TEST(HelpQueueMission, ABalkedLosingConnectionRequestFailsWithItsProbability) {
   EXPECT_EQ(run.mission()->stats().help_queue->failures_by_type[2], 1);
 }
 
+TEST(HelpQueueMission, DangerousAreaRequestsAreServedOneBoatAtATime) {
+  // strait_danger: three boats enter the reeds within five seconds; each asks, waits its turn
+  // (5 s per request, FIFO), and is sent through by the dangerous_area interrupt when served.
+  test_support::TempDir dir("flotilla-help-danger");
+  std::string text = "format: flotilla-scenario/1\ninclude: ";
+  text += testing::data_path("strait_danger.yaml");
+  text +=
+      "\nname: strait_danger_help\nmission:\n  help_queue: {types: {dangerous_area: {service: "
+      "{distribution: fixed, time_s: 5}}}}\n";
+  ScenarioRun run(dir.write("s.yaml", text));
+  MissionRecorder rec;
+  run.add_observer(&rec);
+  run.run_to_end();
+  ASSERT_TRUE(run.mission()->plan_completed());
+  const auto served = rec.of<sim::HelpServed>();
+  ASSERT_EQ(served.size(), 3u);
+  const HelpQueueStats& h = *run.mission()->stats().help_queue;
+  EXPECT_EQ(h.requests_by_type[1], 3);
+  EXPECT_EQ(h.max_queue, 3);
+  std::vector<double> interrupts;
+  for (const auto& a : rec.of<sim::OperatorAction>()) {
+    if (sim::action_text(a.record) == "trigger_interrupt:dangerous_area") {
+      interrupts.push_back(a.time_s);
+    }
+  }
+  ASSERT_EQ(interrupts.size(), 3u) << "one interrupt per served boat";
+  for (std::size_t i = 0; i < served.size(); ++i) {
+    EXPECT_EQ(served[i].record.request, static_cast<int>(i) + 1);
+    EXPECT_DOUBLE_EQ(served[i].record.service_s, 5.0);
+    EXPECT_DOUBLE_EQ(interrupts[i], served[i].time_s);
+    if (i > 0) {
+      EXPECT_NEAR(served[i].time_s - served[i - 1].time_s, 5.0, 0.05);
+    }
+  }
+  EXPECT_EQ(run.mission()->stats().danger_incidents, 1);
+}
+
 TEST(HelpQueueMission, ShippedScenariosLoad) {
   const MissionScenario sjf = load_mission_scenario(kRoot + "/worlds/clv_lake_help_queue.yaml");
   ASSERT_TRUE(sjf.mission->help_queue.has_value());
