@@ -15,7 +15,6 @@ namespace flotilla::mission {
 namespace {
 
 using testing::data_path;
-using testing::MissionRecorder;
 
 std::string world_path(const std::string& name) {
   return test_support::source_dir() + "/worlds/" + name;

@@ -96,7 +96,7 @@ namespace {
 // plans pass it through the run's one global `recharge_station`.)
 TEST(MissionPullout, BoatsCriticalAtTheSameTickGoToTheirOwnNearestDock) {
   test_support::TempDir dir("flotilla-pullout");
-  const std::string root = test_support::source_dir();
+  const std::string& root = test_support::source_dir();
   const std::string model = root + "/models/airboat/airboat.urdf";
   std::string text =
       "format: flotilla-scenario/1\n"

@@ -45,7 +45,7 @@ TEST(Pnml, ReferenceAnswersOfTheModelCheckingContest) {
   while (std::getline(in, line)) {
     if (line.empty()) continue;
     const auto row = test_support::split_csv_line(line);
-    const std::string model = row.at(0);
+    const std::string& model = row.at(0);
     SCOPED_TRACE(model);
     auto net = load(model);
     ASSERT_TRUE(net);

@@ -161,8 +161,9 @@ TEST(PtGenerators, WrittenPnmlReadsBackTheSameNet) {
   EXPECT_EQ(back.places, net.places);
   EXPECT_EQ(back.initial, net.initial);
   ASSERT_EQ(back.transitions.size(), net.transitions.size());
-  auto sorted = [](std::vector<PtArc> arcs) {
+  auto sorted = [](const std::vector<PtArc>& arcs) {
     std::vector<std::pair<int, int>> out;
+    out.reserve(arcs.size());
     for (const PtArc& a : arcs) out.emplace_back(a.place, a.weight);
     std::sort(out.begin(), out.end());
     return out;
@@ -189,7 +190,8 @@ TEST(PtGenerators, PhilosophersAreTheContestsNets) {
   for (int n : {5, 10}) {
     SCOPED_TRACE(n);
     const std::string model = n == 5 ? "Philosophers-PT-000005" : "Philosophers-PT-000010";
-    const std::string path = kDir + "/" + model + "/model.pnml";
+    std::string path = kDir;
+    path += "/" + model + "/model.pnml";
     const auto text = read_file(path);
     ASSERT_TRUE(text);
     const PtNet shipped = parse(*text);
@@ -228,12 +230,14 @@ NaiveResult naive_search(const PtNet& net) {
     for (std::size_t t = 0; t < net.transitions.size(); ++t) {
       std::vector<int> next = m;
       bool ok = true;
-      for (const PtArc& a : net.transitions[t].pre)
+      for (const PtArc& a : net.transitions[t].pre) {
         next[static_cast<std::size_t>(a.place)] -= a.weight;
+      }
       for (int v : next) ok = ok && v >= 0;
       if (!ok) continue;
-      for (const PtArc& a : net.transitions[t].post)
+      for (const PtArc& a : net.transitions[t].post) {
         next[static_cast<std::size_t>(a.place)] += a.weight;
+      }
       any = true;
       fired[t] = 1;
       ++r.edges;
