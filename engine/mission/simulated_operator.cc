@@ -21,6 +21,7 @@ spn::InputEvent named(const std::string& cls, const std::string& name) {
 std::vector<AlarmWindow> schedule_alarms(const GeneralAlarmSpec& spec, std::uint64_t seed) {
   RngStream rng(derive_seed(seed, "mission/alarms"));
   std::vector<double> starts;
+  starts.reserve(static_cast<std::size_t>(std::max(0, spec.count)));
   for (int i = 0; i < spec.count; ++i) {
     starts.push_back(rng.uniform(spec.window_start_s, spec.window_end_s));
   }
@@ -323,8 +324,9 @@ void SimulatedOperator::schedule_due_pullouts() {
     const std::vector<BoatIndex> executing = control_.boats_in_place(kMainRun, kExecutePlace);
     std::vector<BoatIndex> eligible;
     for (BoatIndex b : executing) {
-      if (away_.contains(b) || !control_.boat_moving(b) || control_.locations_left(b) == 0)
+      if (away_.contains(b) || !control_.boat_moving(b) || control_.locations_left(b) == 0) {
         continue;
+      }
       const bool pending = std::any_of(pullouts_.begin(), pullouts_.end(),
                                        [&](const Pullout& p) { return p.boat == b && !p.over; });
       if (!pending) eligible.push_back(b);
