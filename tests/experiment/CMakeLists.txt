@@ -1,7 +1,8 @@
 # The experiment runner: scenario overrides (--set), experiment files, job expansion, the sweep
 # (identical CSVs for any --jobs, shards merged, resume after Ctrl-C), the report, and MPI.
 flotilla_test(experiment_tests
-  SOURCES sanitizer_options.cc scenario_overrides_test.cc experiment_loader_test.cc sweep_test.cc cli_experiment_test.cc
+  SOURCES ${PROJECT_SOURCE_DIR}/tests/support/fontconfig_leak_suppression.cc
+          scenario_overrides_test.cc experiment_loader_test.cc sweep_test.cc cli_experiment_test.cc
           redraw_test.cc
   DEPS flotilla::experiment flotilla::test_support nlohmann_json::nlohmann_json)
 add_dependencies(experiment_tests flotilla)  # runs it (tests/support/cli.h)

@@ -328,7 +328,8 @@ TEST(HelpQueueMission, DangerousAreaRequestsAreServedOneBoatAtATime) {
   ASSERT_TRUE(run.mission()->plan_completed());
   const auto served = rec.of<sim::HelpServed>();
   ASSERT_EQ(served.size(), 3u);
-  const HelpQueueStats& h = *run.mission()->stats().help_queue;
+  const MissionStats stats = run.mission()->stats();  // by value: h must not outlive it
+  const HelpQueueStats& h = *stats.help_queue;
   EXPECT_EQ(h.requests_by_type[1], 3);
   EXPECT_EQ(h.max_queue, 3);
   std::vector<double> interrupts;
