@@ -6,6 +6,8 @@
 
 extern "C" {
 
+// The name is the sanitizer runtime's hook, reserved on purpose.
+// NOLINTNEXTLINE(bugprone-reserved-identifier,readability-identifier-naming)
 __attribute__((used)) const char* __lsan_default_suppressions() {
   return "leak:libfontconfig.so\n";
 }
