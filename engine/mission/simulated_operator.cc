@@ -409,6 +409,24 @@ bool SimulatedOperator::handle_pullouts() {
   return false;
 }
 
+void SimulatedOperator::send_through_danger(const std::vector<BoatIndex>& sent,
+                                            std::vector<spn::ProxyId> proxies,
+                                            spn::OutputId cause) {
+  if (!danger_active_) {
+    danger_active_ = true;
+    inside_at_intervention_.push_back(static_cast<int>(inside_.size()));
+    incident(true, sim::IncidentKind::kDangerousArea, {}, ++danger_count_);
+  }
+  const int clicks =
+      spec_.op.clicks_per_button + static_cast<int>(proxies.size()) * spec_.op.clicks_per_boat;
+  spn::InputEvent ev = named("ProxyInterruptReceived", kDangerInterrupt);
+  ev.cause = cause;
+  ev.relevant_proxies = std::move(proxies);
+  control_.post(kMainRun, std::move(ev));
+  act(sim::OperatorActionKind::kTriggerInterrupt, clicks, {}, kDangerInterrupt);
+  traversing_.insert(sent.begin(), sent.end());
+}
+
 bool SimulatedOperator::danger_over() {
   if (!danger_active_) return false;
   const std::vector<BoatIndex> executing = control_.boats_in_place(kMainRun, kExecutePlace);
@@ -445,19 +463,7 @@ bool SimulatedOperator::handle_danger_requests() {
     proxies.push_back(control_.proxy_of(kMainRun, r.boat));
   }
   if (proxies.empty()) return false;
-  if (!danger_active_) {
-    danger_active_ = true;
-    inside_at_intervention_.push_back(static_cast<int>(inside_.size()));
-    incident(true, sim::IncidentKind::kDangerousArea, {}, ++danger_count_);
-  }
-  spn::InputEvent ev = named("ProxyInterruptReceived", kDangerInterrupt);
-  ev.cause = offer->second;
-  ev.relevant_proxies = proxies;
-  control_.post(kMainRun, std::move(ev));
-  act(sim::OperatorActionKind::kTriggerInterrupt,
-      spec_.op.clicks_per_button + static_cast<int>(proxies.size()) * spec_.op.clicks_per_boat, {},
-      kDangerInterrupt);
-  traversing_.insert(sent.begin(), sent.end());
+  send_through_danger(sent, std::move(proxies), offer->second);
   return true;
 }
 
@@ -489,18 +495,7 @@ bool SimulatedOperator::handle_danger() {
     incident(true, sim::IncidentKind::kDangerousArea, {}, ++danger_count_);
     return true;
   }
-  if (danger_active_) {  // over when every boat sent through is back on its path
-    const std::vector<BoatIndex> executing = control_.boats_in_place(kMainRun, kExecutePlace);
-    bool all_back = true;
-    for (BoatIndex b : traversing_) {
-      all_back = all_back && std::find(executing.begin(), executing.end(), b) != executing.end();
-    }
-    if (all_back || !control_.run_active(kMainRun)) {
-      traversing_.clear();
-      danger_active_ = false;
-      incident(false, sim::IncidentKind::kDangerousArea, {}, danger_count_);
-    }
-  }
+  danger_over();  // over when every boat sent through is back on its path
   if (!crowded && !danger_active_) return false;
   const std::vector<BoatIndex> executing = control_.boats_in_place(kMainRun, kExecutePlace);
   std::vector<spn::ProxyId> proxies;
@@ -515,18 +510,7 @@ bool SimulatedOperator::handle_danger() {
   if (proxies.empty()) return false;
   const auto offer = proxy_offers_.find({kMainRun, kDangerInterrupt});
   if (offer == proxy_offers_.end()) return false;
-  if (!danger_active_) {
-    danger_active_ = true;
-    inside_at_intervention_.push_back(static_cast<int>(inside_.size()));
-    incident(true, sim::IncidentKind::kDangerousArea, {}, ++danger_count_);
-  }
-  spn::InputEvent ev = named("ProxyInterruptReceived", kDangerInterrupt);
-  ev.cause = offer->second;
-  ev.relevant_proxies = proxies;
-  control_.post(kMainRun, std::move(ev));
-  act(sim::OperatorActionKind::kTriggerInterrupt,
-      button + static_cast<int>(proxies.size()) * spec_.op.clicks_per_boat, {}, kDangerInterrupt);
-  traversing_.insert(sent.begin(), sent.end());
+  send_through_danger(sent, std::move(proxies), offer->second);
   return true;
 }
 

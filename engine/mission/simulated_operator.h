@@ -122,6 +122,10 @@ class SimulatedOperator {
   bool handle_danger();
   bool handle_danger_requests();  // with the help queue: one boat at a time, once served
   bool danger_over();             // ends the incident when every boat sent through is back
+  // The dangerous_area interrupt for `proxies` (the boats `sent`), opening the incident if none
+  // is on; the action costs one button and the per-boat clicks.
+  void send_through_danger(const std::vector<BoatIndex>& sent, std::vector<spn::ProxyId> proxies,
+                           spn::OutputId cause);
   bool handle_station();
   bool maybe_restart();
   std::vector<BoatIndex> available_boats() const;

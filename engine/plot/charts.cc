@@ -229,14 +229,7 @@ void body(const LineChart& c) {
     plline(2, x, y);
   }
   pllsty(1);
-  plschr(0.0, 0.8);
-  for (std::size_t s = 0; s < labels.size(); ++s) {
-    plcol0(kColours[s % 6]);
-    const std::string text = std::string(kSymbols[s % 6]) + " " + labels[s];
-    plmtex("b", 3.5 + 1.4 * static_cast<double>(s), 0.0, 0.0, text.c_str());
-  }
-  plschr(0.0, 1.0);
-  plcol0(15);
+  legend(labels);
 }
 
 template <typename Chart>

@@ -7,7 +7,6 @@
 #include <cstddef>
 #include <cstdint>
 #include <deque>
-#include <filesystem>
 #include <string>
 #include <string_view>
 
@@ -15,31 +14,14 @@
 #include "engine/world/grid_csv.h"
 #include "engine/world/scenario_loader.h"
 #include "engine/world/scenario_overrides.h"
-
-namespace {
-
-// Registers every file under `folder` of the repository as builtin:fuzz/<folder>/<name>.
-void register_folder(const std::string& folder, std::deque<std::string>& texts) {
-  const std::filesystem::path root = std::filesystem::path(FLOTILLA_SOURCE_DIR);
-  std::error_code ec;
-  for (const auto& entry : std::filesystem::recursive_directory_iterator(root / folder, ec)) {
-    if (!entry.is_regular_file() || entry.file_size() > (1 << 20)) continue;
-    auto text = flotilla::read_file(entry.path().string());
-    if (!text) continue;
-    texts.push_back(std::move(*text));
-    const std::string rel = std::filesystem::relative(entry.path(), root).generic_string();
-    flotilla::register_builtin_file("fuzz/" + rel, texts.back());
-  }
-}
-
-}  // namespace
+#include "tests/fuzz/builtin_folders.h"
 
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
   // The worlds' includes, grid CSVs and boat models resolve against builtin:fuzz/worlds/input.yaml.
   static std::deque<std::string> texts;  // register_builtin_file keeps views: strings stay put
-  register_folder("worlds", texts);
-  register_folder("models", texts);
-  register_folder("plans", texts);
+  flotilla::fuzz::register_builtin_folder("worlds", texts);
+  flotilla::fuzz::register_builtin_folder("models", texts);
+  flotilla::fuzz::register_builtin_folder("plans", texts);
   flotilla::set_builtin_files_only(true);
   return 0;
 }
