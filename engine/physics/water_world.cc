@@ -63,6 +63,7 @@ struct WaterWorld::Impl {
     ActuatorCommand cmd;
     ActuatorState act;
     bool powered = true;
+    Eigen::Vector3d velocity_before_step = Eigen::Vector3d::Zero();  // of the CoM, world
   };
 
   WaterWorldOptions options;
@@ -183,10 +184,23 @@ struct WaterWorld::Impl {
     }
   }
 
+  // The horizontal speed at which boat `a` closed on body `o` (a boat, or a static shape when < 0)
+  // along `normal_a` (the contact normal pointing from the other body into boat a).
+  double approach_speed(int a, int o, const Eigen::Vector3d& normal_a) const {
+    Eigen::Vector3d v = boats[static_cast<std::size_t>(a)].velocity_before_step;
+    if (o >= 0) v -= boats[static_cast<std::size_t>(o)].velocity_before_step;
+    const Eigen::Vector2d v_h = v.head<2>();
+    const Eigen::Vector2d n_h = normal_a.head<2>();
+    // A normal within ~17 deg of the vertical says little about the horizontal direction.
+    if (n_h.norm() < 0.3) return v_h.norm();
+    return std::max(0.0, -v_h.dot(n_h.normalized()));
+  }
+
   void collect_contacts() {
     begun.clear();
     std::vector<std::pair<int, int>> now;
     std::vector<Vec2> where;
+    std::vector<Eigen::Vector3d> normals;  // from the other body into the pair's first (a boat)
     const int n = dispatcher->getNumManifolds();
     for (int i = 0; i < n; ++i) {
       const btPersistentManifold* mf = dispatcher->getManifoldByIndexInternal(i);
@@ -203,10 +217,16 @@ struct WaterWorld::Impl {
       int a = mf->getBody0()->getUserIndex();
       int o = mf->getBody1()->getUserIndex();
       if (a < 0 && o < 0) continue;
-      if (a < o) std::swap(a, o);  // boat first; for two boats, the larger index first
+      // Bullet's normal on body 1 points from body 1 towards body 0.
+      Eigen::Vector3d normal = to_eigen(mf->getContactPoint(deepest).m_normalWorldOnB);
+      if (a < o) {  // boat first; for two boats, the larger index first
+        std::swap(a, o);
+        normal = -normal;
+      }
       now.emplace_back(a, o);
       const btVector3 pt = mf->getContactPoint(deepest).getPositionWorldOnA();
       where.emplace_back(pt.x(), pt.y());
+      normals.push_back(normal);
     }
     // Manifold order is deterministic for a fresh world; sort for a canonical pair order.
     std::vector<std::size_t> order(now.size());
@@ -218,7 +238,8 @@ struct WaterWorld::Impl {
       if (!sorted.empty() && sorted.back() == now[i]) continue;
       sorted.push_back(now[i]);
       if (!std::binary_search(touching.begin(), touching.end(), now[i])) {
-        begun.push_back(ContactBegin{now[i].first, now[i].second, where[i]});
+        begun.push_back(ContactBegin{now[i].first, now[i].second, where[i],
+                                     approach_speed(now[i].first, now[i].second, normals[i])});
       }
     }
     touching = std::move(sorted);
@@ -324,6 +345,7 @@ void WaterWorld::set_powered(int boat, bool powered) {
 void WaterWorld::step(double time_s) {
   Impl& s = *impl_;
   s.time_s = time_s;
+  for (Impl::Boat& b : s.boats) b.velocity_before_step = to_eigen(b.body->getLinearVelocity());
   s.world->stepSimulation(s.options.dt_s, 1, s.options.dt_s);
   s.time_s = time_s + s.options.dt_s;
   s.check_states();

@@ -61,6 +61,11 @@ struct ContactBegin {
   int boat = 0;
   int other = 0;
   Vec2 point_m{0.0, 0.0};
+  // How fast `boat` closed on `other` when the contact began: the horizontal velocity of its centre
+  // of mass relative to the other's, at the start of the step (before the contact's impulse),
+  // along the horizontal contact normal; the whole horizontal relative speed when the normal is
+  // nearly vertical. >= 0 (0 for a contact that begins while the two move apart).
+  double approach_speed_mps = 0.0;
 };
 
 struct WaterWorldOptions {
