@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -39,8 +40,12 @@ struct Hull {
   double bottom_z_m = -0.05;  // hull bottom plane below the body origin (body z)
   // Roll or pitch beyond this (full fidelity) is a capsize: thrust cut, the boat out of the run.
   double capsize_angle_rad = 1.0472;  // 60 deg
-  int columns_x = 6;                  // point-column grid, along x
-  int columns_y = 3;                  // across y
+  // A shore contact that begins with the boat closing on the shore faster than this (m/s) is a
+  // grounding: thrust cut, the boat out of the run, like a capsize. None (the default): a contact
+  // never grounds the boat (docs/physics.md, "Capsizes and groundings").
+  std::optional<double> aground_speed_mps;
+  int columns_x = 6;  // point-column grid, along x
+  int columns_y = 3;  // across y
 };
 
 // Fossen-style lumped hydrodynamics (body frame), all coefficients >= 0.

@@ -1,6 +1,8 @@
 // The YAML parameter sidecar of a boat model: strict keys with units in their names.
 #include "engine/model/sidecar_reader.h"
 
+#include <cmath>
+#include <limits>
 #include <numbers>
 #include <optional>
 
@@ -44,6 +46,15 @@ void read_hull(const YamlValue& v, Hull& h, DiagnosticSink& sink) {
   double capsize_deg = h.capsize_angle_rad * 180.0 / std::numbers::pi;
   read_number(r, "capsize_angle_deg", capsize_deg, Bounds::positive(180.0));
   h.capsize_angle_rad = capsize_deg * std::numbers::pi / 180.0;
+  if (r.has("aground_speed_mps")) {
+    // Above 50 m/s the physics counts a state as exploded (WaterWorldOptions::max_speed_mps), so a
+    // higher limit could never be reached.
+    const double limit = r.optional_double(
+        "aground_speed_mps",
+        Bounds::positive(50.0).hint_above("boats faster than 50 m/s stop the run as exploded"),
+        std::numeric_limits<double>::quiet_NaN());
+    if (std::isfinite(limit)) h.aground_speed_mps = limit;
+  }
   read_number(r, "beam_m", h.beam_m, kPositive);
   read_number(r, "height_m", h.height_m, kPositive);
   read_number(r, "bottom_z_m", h.bottom_z_m);

@@ -102,6 +102,23 @@ TEST(Sidecar, OutOfRange) {
             "got 0");
 }
 
+TEST(Sidecar, AgroundSpeedIsOffByDefaultAndChecked) {
+  BoatModel m;
+  EXPECT_EQ(errors("", &m), "ok");
+  EXPECT_FALSE(m.hull.aground_speed_mps.has_value()) << "no groundings unless a model asks";
+  EXPECT_EQ(errors("hull:\n  aground_speed_mps: 1.5\n", &m), "ok");
+  EXPECT_EQ(m.hull.aground_speed_mps, 1.5);
+  EXPECT_EQ(errors("hull:\n  aground_speed_mps: 0\n", &m),
+            "models/boat/boat.yaml:2:22: error: hull.aground_speed_mps must be > 0, got 0");
+  EXPECT_FALSE(m.hull.aground_speed_mps.has_value());
+  EXPECT_EQ(errors("hull:\n  aground_speed_mps: 60\n"),
+            "models/boat/boat.yaml:2:22: error: hull.aground_speed_mps must be <= 50, got 60\n"
+            "  hint: boats faster than 50 m/s stop the run as exploded");
+  EXPECT_EQ(errors("hull:\n  aground_speed_mps: fast\n"),
+            "models/boat/boat.yaml:2:22: error: hull.aground_speed_mps must be a number, got "
+            "'fast'");
+}
+
 TEST(Sidecar, DifferentialLayoutNeedsTwoFans) {
   EXPECT_EQ(errors("actuators:\n"
                    "  layout: differential\n"
