@@ -26,7 +26,7 @@ RunSummary summarize(const Simulation& sim, double wall_time_s, const std::strin
     const BoatStats& st = sim.stats(i);
     s.boats.push_back({sim.boat_name(i), st.distance_m, b.level(), b.fraction(), b.energy_used_wh(),
                        st.collisions, st.waypoints_reached, to_string(sim.controller(i).mode()),
-                       sim.controller(i).tracking(), st.capsized});
+                       sim.controller(i).tracking(), st.capsized, st.grounded});
   }
   s.event_counts = event_counts;
   return s;
@@ -49,7 +49,8 @@ nlohmann::json summary_to_json(const RunSummary& s) {
                      {"turning_rad", b.tracking.turning_rad},
                      {"turning_required_rad", b.tracking.turning_required_rad},
                      {"turning_ratio", turning_ratio(b.tracking)},
-                     {"capsized", b.capsized}});
+                     {"capsized", b.capsized},
+                     {"grounded", b.grounded}});
   }
   nlohmann::json j = {{"scenario", s.scenario},
                       {"seed", s.seed},
@@ -80,10 +81,11 @@ std::string summary_text(const RunSummary& s) {
                 "mode");
   out += buf;
   for (const auto& b : s.boats) {
-    std::snprintf(buf, sizeof buf, "  %-12s %10.1f %8.1f%% %10.2f %10d %9d %8.2f %8.2f  %s\n",
+    const char* out_of_run = b.capsized ? ", capsized" : b.grounded ? ", grounded" : "";
+    std::snprintf(buf, sizeof buf, "  %-12s %10.1f %8.1f%% %10.2f %10d %9d %8.2f %8.2f  %s%s\n",
                   b.name.c_str(), b.distance_m, 100.0 * b.battery_end_fraction, b.energy_wh,
                   b.waypoints_reached, b.collisions, distance_ratio(b.tracking),
-                  turning_ratio(b.tracking), b.mode_end.c_str());
+                  turning_ratio(b.tracking), b.mode_end.c_str(), out_of_run);
     out += buf;
   }
   if (!s.event_counts.empty()) {

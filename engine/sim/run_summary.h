@@ -33,6 +33,7 @@ struct RunSummary {
     std::string mode_end;
     PathTrackingTotals tracking;  // distance and turning while following paths
     bool capsized = false;
+    bool grounded = false;  // ran onto a shore faster than the model's aground speed
   };
   std::vector<Boat> boats;
   std::map<std::string, int> event_counts;  // by event kind

@@ -7,12 +7,12 @@
 namespace flotilla::sim {
 namespace {
 
-constexpr std::array<SimEventKind, 13> kAllKinds = {
+constexpr std::array<SimEventKind, 14> kAllKinds = {
     SimEventKind::kCommand,          SimEventKind::kWaypointReached, SimEventKind::kPathCompleted,
     SimEventKind::kGotoReached,      SimEventKind::kStationEngaged,  SimEventKind::kStationReleased,
     SimEventKind::kBatteryLow,       SimEventKind::kBatteryCritical, SimEventKind::kBatteryEmpty,
     SimEventKind::kBatteryRecharged, SimEventKind::kCollisionBoat,   SimEventKind::kCollisionShore,
-    SimEventKind::kCapsized};
+    SimEventKind::kCapsized,         SimEventKind::kGrounded};
 
 template <class T>
 std::size_t index_of() {
@@ -49,6 +49,8 @@ const char* to_string(SimEventKind k) {
       return "CollisionShore";
     case SimEventKind::kCapsized:
       return "Capsized";
+    case SimEventKind::kGrounded:
+      return "Grounded";
   }
   return "Event";
 }
@@ -102,6 +104,8 @@ std::size_t payload_index_for(SimEventKind k) {
     case SimEventKind::kCollisionBoat:
     case SimEventKind::kCollisionShore:
       return index_of<Contact>();
+    case SimEventKind::kGrounded:
+      return index_of<Grounding>();
     case SimEventKind::kCapsized:
       break;
   }

@@ -27,6 +27,7 @@ enum class SimEventKind {
   kCollisionBoat,     // Contact: the other boat
   kCollisionShore,    // Contact: the static shape ("shore", "island:<name>", ...)
   kCapsized,          // no payload: rolled or pitched beyond the model's capsize angle
+  kGrounded,          // Grounding: ran onto a shore faster than the model's aground speed
 };
 
 // The trace's kind names ("Command", "WaypointReached", ...; docs/trace-format.md).
@@ -58,9 +59,14 @@ struct Contact {
   std::string other;
   friend bool operator==(const Contact&, const Contact&) = default;
 };
+struct Grounding {
+  std::string shore;       // the static shape ("shore", "island:<name>", ...)
+  double speed_mps = 0.0;  // how fast the boat closed on it (ContactBegin::approach_speed_mps)
+  friend bool operator==(const Grounding&, const Grounding&) = default;
+};
 
-using SimEventPayload =
-    std::variant<std::monostate, CommandStarted, WaypointReached, PathEnded, BatteryLevel, Contact>;
+using SimEventPayload = std::variant<std::monostate, CommandStarted, WaypointReached, PathEnded,
+                                     BatteryLevel, Contact, Grounding>;
 
 // The index in SimEventPayload of the payload events of kind `k` carry.
 std::size_t payload_index_for(SimEventKind k);

@@ -117,7 +117,7 @@ void Simulation::emit(int boat, SimEventKind kind, SimEventPayload payload) {
 
 void Simulation::follow_path(int boat, std::vector<Vec2> waypoints, std::optional<double> speed_mps,
                              std::optional<double> radius_m) {
-  if (boats_.at(static_cast<std::size_t>(boat)).stats.capsized) return;  // out of the run
+  if (boats_.at(static_cast<std::size_t>(boat)).stats.out_of_run()) return;
   const std::size_t n = waypoints.size();
   boats_.at(static_cast<std::size_t>(boat))
       .controller.follow_path(std::move(waypoints), speed_mps, radius_m);
@@ -126,13 +126,13 @@ void Simulation::follow_path(int boat, std::vector<Vec2> waypoints, std::optiona
 
 void Simulation::go_to(int boat, const Vec2& point, std::optional<double> speed_mps,
                        std::optional<double> radius_m) {
-  if (boats_.at(static_cast<std::size_t>(boat)).stats.capsized) return;
+  if (boats_.at(static_cast<std::size_t>(boat)).stats.out_of_run()) return;
   boats_.at(static_cast<std::size_t>(boat)).controller.go_to(point, speed_mps, radius_m);
   emit(boat, SimEventKind::kCommand, CommandStarted{CommandKind::kGoto});
 }
 
 void Simulation::station_keep(int boat, const Vec2& point, std::optional<double> radius_m) {
-  if (boats_.at(static_cast<std::size_t>(boat)).stats.capsized) return;
+  if (boats_.at(static_cast<std::size_t>(boat)).stats.out_of_run()) return;
   boats_.at(static_cast<std::size_t>(boat)).controller.station_keep(point, radius_m);
   emit(boat, SimEventKind::kCommand, CommandStarted{CommandKind::kStationKeep});
 }
@@ -195,7 +195,7 @@ void Simulation::control_step() {
     }
     world_->set_powered(id, !b.battery.empty());
 
-    if (b.stats.capsized) {
+    if (b.stats.out_of_run()) {
       world_->set_powered(id, false);
       continue;
     }
@@ -233,6 +233,7 @@ void Simulation::step() {
     } else {
       boats_[static_cast<std::size_t>(c.boat)].stats.collisions++;
       emit(c.boat, SimEventKind::kCollisionShore, Contact{world_->static_name(-1 - c.other)});
+      check_grounding(c);
     }
   }
   check_capsizes();
@@ -243,7 +244,7 @@ void Simulation::check_capsizes() {
   if (scenario_.sim.fidelity != world::Fidelity::kFull) return;
   for (std::size_t i = 0; i < boats_.size(); ++i) {
     BoatRuntime& b = boats_[i];
-    if (b.stats.capsized) continue;
+    if (b.stats.out_of_run()) continue;
     const int id = static_cast<int>(i);
     const physics::BoatKinematics k = world_->kinematics(id);
     // The tilt of the deck: the angle between the body's z axis and the vertical (roll and pitch
@@ -251,17 +252,31 @@ void Simulation::check_capsizes() {
     const double up = std::clamp(std::cos(k.roll_rad) * std::cos(k.pitch_rad), -1.0, 1.0);
     if (std::acos(up) <= b.model->hull.capsize_angle_rad) continue;
     b.stats.capsized = true;
-    b.controller.stop();
-    world_->set_command(id, {});
-    world_->set_powered(id, false);
+    take_out(id);
     emit(id, SimEventKind::kCapsized);
   }
+}
+
+void Simulation::check_grounding(const physics::ContactBegin& c) {
+  BoatRuntime& b = boats_[static_cast<std::size_t>(c.boat)];
+  const std::optional<double>& limit = b.model->hull.aground_speed_mps;
+  if (b.stats.out_of_run() || !limit || c.approach_speed_mps <= *limit) return;
+  b.stats.grounded = true;
+  take_out(c.boat);
+  emit(c.boat, SimEventKind::kGrounded,
+       Grounding{world_->static_name(-1 - c.other), c.approach_speed_mps});
+}
+
+void Simulation::take_out(int boat) {
+  boats_[static_cast<std::size_t>(boat)].controller.stop();
+  world_->set_command(boat, {});
+  world_->set_powered(boat, false);
 }
 
 bool Simulation::all_idle() const {
   if (next_command_ < scenario_.commands.size()) return false;
   for (const BoatRuntime& b : boats_) {
-    if (b.stats.capsized) continue;  // out of the run
+    if (b.stats.out_of_run()) continue;
     const ControlMode m = b.controller.mode();
     if (m == ControlMode::kPath || m == ControlMode::kGoto) return false;
   }
@@ -326,7 +341,8 @@ void Simulation::append_state(StateHasher& out) const {
     out.add_double(b.stats.distance_m);
     out.add_int(b.stats.collisions);
     out.add_int(b.stats.waypoints_reached);
-    out.add_bool(b.stats.capsized);
+    // One word: 0 upright, 1 capsized, 2 grounded (the bytes of the former capsized flag).
+    out.add_word(b.stats.grounded ? 2U : b.stats.capsized ? 1U : 0U);
     out.add_double(b.last_position.x());
     out.add_double(b.last_position.y());
     numbers.clear();

@@ -51,6 +51,9 @@ struct BoatStats {
   int collisions = 0;       // contacts begun (boats and shores)
   int waypoints_reached = 0;
   bool capsized = false;  // rolled or pitched beyond the model's capsize angle (full fidelity)
+  bool grounded = false;  // ran onto a shore faster than the model's aground speed
+  // Capsized or grounded: thrust cut for good, no more control, no more commands.
+  bool out_of_run() const { return capsized || grounded; }
 };
 
 struct SimulationOptions {
@@ -122,6 +125,10 @@ class Simulation {
   void control_step();
   // Full fidelity: a boat tilted beyond its model's capsize angle is out (thrust cut, no control).
   void check_capsizes();
+  // A shore contact begun faster than the model's aground speed grounds the boat (out, the same).
+  void check_grounding(const physics::ContactBegin& contact);
+  // Cuts the thrust of a capsized or grounded boat for good and stops its controller.
+  void take_out(int boat);
   void emit(int boat, SimEventKind kind, SimEventPayload payload = {});
 
   world::ScenarioSpec scenario_;

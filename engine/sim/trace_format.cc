@@ -346,6 +346,9 @@ json sim_event_to_json(const SimEvent& e, const std::string& boat_name) {
           value = p.level;
         } else if constexpr (std::is_same_v<T, Contact>) {
           detail = p.other;
+        } else if constexpr (std::is_same_v<T, Grounding>) {
+          detail = p.shore;
+          value = p.speed_mps;
         }
       },
       e.payload);
@@ -394,6 +397,9 @@ std::optional<SimEvent> sim_event_from_json(const json& j, const std::vector<Tra
     case SimEventKind::kCollisionBoat:
     case SimEventKind::kCollisionShore:
       payload = Contact{detail};
+      break;
+    case SimEventKind::kGrounded:
+      payload = Grounding{detail, value};
       break;
   }
   return SimEvent(j.at("tick").get<std::int64_t>(), j.at("t").get<double>(), index, *kind,

@@ -171,6 +171,10 @@ TEST(SimEvents, EveryPayloadKeepsTheVersion1LayoutAndReadsBack) {
        R"({"boat":"bravo","kind":"StationKeepEngaged",)" + when + "}"},
       {SimEvent(50, 1.25, 0, SimEventKind::kCollisionShore, Contact{"island:rock"}),
        R"({"boat":"alpha","detail":"island:rock","kind":"CollisionShore",)" + when + "}"},
+      {SimEvent(50, 1.25, 1, SimEventKind::kCapsized),
+       R"({"boat":"bravo","kind":"Capsized",)" + when + "}"},
+      {SimEvent(50, 1.25, 0, SimEventKind::kGrounded, Grounding{"shore", 2.75}),
+       R"({"boat":"alpha","detail":"shore","kind":"Grounded",)" + when + R"(,"value":2.75})"},
   };
   for (const Case& c : cases) {
     const std::string name = boats[static_cast<std::size_t>(c.event.boat)].name;
