@@ -29,6 +29,7 @@ struct BoatMission {
   std::optional<RunIndex> recharge_run;
   std::function<void()> deferred_order;  // the latest order that waits (empty: none)
   bool stranded = false;                 // its battery emptied away from a station
+  std::string lost;        // "capsized" or "grounded": out of the mission for good ("" while in it)
   bool help_hold = false;  // holding station while its help requests wait (mission.help_queue)
 };
 

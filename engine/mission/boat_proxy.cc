@@ -16,6 +16,7 @@ BoatProxy::BoatProxy(BoatIndex boat, const planning::PathPlanner& planner,
 
 std::optional<ArrivalReply> BoatProxy::execute_path(sim::Simulation& sim, const Order& order,
                                                     const std::vector<Vec2>& path) {
+  if (lost_) return std::nullopt;
   int k = -1;
   for (std::size_t i = 0; i < known_.size(); ++i) {
     if (known_[i].points == path) k = static_cast<int>(i);
@@ -28,6 +29,7 @@ std::optional<ArrivalReply> BoatProxy::execute_path(sim::Simulation& sim, const 
 }
 
 std::optional<ArrivalReply> BoatProxy::resume(sim::Simulation& sim, const Order& order) {
+  if (lost_) return std::nullopt;
   if (last_followed_ < 0) {  // never given a path: nothing to resume
     order_ = order;
     order_.kind = OrderKind::kNone;
@@ -70,6 +72,7 @@ std::optional<ArrivalReply> BoatProxy::follow_known(sim::Simulation& sim, int k,
 }
 
 void BoatProxy::go_to(sim::Simulation& sim, const Order& order, const Vec2& point) {
+  if (lost_) return;
   order_ = order;
   order_.kind = OrderKind::kGoto;
   following_ = -1;
@@ -85,6 +88,7 @@ void BoatProxy::go_to(sim::Simulation& sim, const Order& order, const Vec2& poin
 
 void BoatProxy::station_keep(sim::Simulation& sim, const Order& order, const Vec2& point,
                              std::optional<double> radius_m) {
+  if (lost_) return;
   order_ = order;
   order_.kind = OrderKind::kStation;
   following_ = -1;
@@ -93,6 +97,7 @@ void BoatProxy::station_keep(sim::Simulation& sim, const Order& order, const Vec
 }
 
 void BoatProxy::stop(sim::Simulation& sim, const Order& order) {
+  if (lost_) return;
   order_ = order;
   order_.kind = OrderKind::kStopped;
   following_ = -1;  // the known path keeps its progress; resume() continues it
@@ -101,6 +106,7 @@ void BoatProxy::stop(sim::Simulation& sim, const Order& order) {
 }
 
 void BoatProxy::hold_here(sim::Simulation& sim) {
+  if (lost_) return;
   if (sim.battery(boat_.value).empty()) {  // nothing left to hold with
     sim.stop(boat_.value);
     return;
@@ -130,6 +136,18 @@ std::optional<ArrivalReply> BoatProxy::on_failure() {
   if (order_.kind != OrderKind::kPath && order_.kind != OrderKind::kGoto) return std::nullopt;
   const ArrivalReply reply{order_.run, order_.cause};
   order_.kind = OrderKind::kStopped;
+  following_ = -1;
+  origin_.clear();
+  return reply;
+}
+
+std::optional<ArrivalReply> BoatProxy::on_lost() {
+  std::optional<ArrivalReply> reply;
+  if (order_.kind == OrderKind::kPath || order_.kind == OrderKind::kGoto) {
+    reply = ArrivalReply{order_.run, order_.cause};
+  }
+  lost_ = true;
+  order_.kind = OrderKind::kNone;
   following_ = -1;
   origin_.clear();
   return reply;

@@ -80,6 +80,11 @@ class BoatProxy {
   // The boat can no longer move (its battery is empty): the reply owed for the path or goto it
   // was on, if any (a ProxyPathFailed); the path's progress is kept.
   std::optional<ArrivalReply> on_failure();
+  // The boat is out of the mission for good (it capsized or ran aground): the reply owed for the
+  // path or goto it was on, if any (a ProxyPathFailed). From then on every order is ignored: the
+  // boat gets no command.
+  std::optional<ArrivalReply> on_lost();
+  bool lost() const { return lost_; }
 
   // Where the last path order ends (its final waypoint); empty when it never had one.
   std::optional<Vec2> last_path_end() const;
@@ -105,6 +110,7 @@ class BoatProxy {
   int following_ = -1;       // known path being followed (-1: a goto, a hold or nothing)
   int last_followed_ = -1;   // the known path the last path order followed (for resume)
   std::vector<int> origin_;  // per waypoint of the followed list: index in the known path, or -1
+  bool lost_ = false;        // capsized or aground: out of the mission, takes no order
 };
 
 }  // namespace flotilla::mission

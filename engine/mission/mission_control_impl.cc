@@ -113,7 +113,9 @@ RunIndex MissionRun::start_resolution(ResolutionPlan plan, const std::vector<Boa
 }
 
 std::vector<BoatIndex> MissionRun::joined_boats() const {
-  return joined_;
+  std::vector<BoatIndex> out = joined_;
+  std::erase_if(out, [&](BoatIndex b) { return lost(b); });  // out of the mission for good
+  return out;
 }
 
 std::vector<spn::Point> MissionRun::unvisited_locations() const {

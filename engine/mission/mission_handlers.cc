@@ -36,6 +36,13 @@ std::vector<std::pair<spn::ProxyId, Vec2>> MissionRun::token_positions(
   return out;
 }
 
+std::vector<std::pair<spn::ProxyId, Vec2>> MissionRun::usable_positions(
+    RunIndex run, const spn::OutputEvent& ev) const {
+  std::vector<std::pair<spn::ProxyId, Vec2>> out = token_positions(run, ev);
+  std::erase_if(out, [&](const auto& e) { return lost(boat_of(run, e.first).value()); });
+  return out;
+}
+
 Order MissionRun::order_from(RunIndex run, const spn::OutputEvent& ev) const {
   Order o;
   o.run = run;
@@ -48,15 +55,22 @@ Order MissionRun::order_from(RunIndex run, const spn::OutputEvent& ev) const {
 void MissionRun::register_handlers(RunIndex run) {
   spn::Runtime& rt = *runs_.at(run).runtime;
 
-  // --- Orders to the boats: every proxy token that entered the place carries them out.
-  auto for_each_boat = [this, run](const spn::OutputEvent& ev, const auto& fn) {
+  // --- Orders to the boats: every proxy token that entered the place carries them out. A boat out
+  // of the mission (capsized, aground) takes none; for a path or goto (`owes_reply`) its proxy
+  // answers ProxyPathFailed at once, so the plan is never left waiting for it.
+  auto for_each_boat = [this, run](const spn::OutputEvent& ev, bool owes_reply, const auto& fn) {
     for (const auto& [proxy, position] : token_positions(run, ev)) {
-      fn(proxy, boat_of(run, proxy).value());
+      const BoatIndex boat = boat_of(run, proxy).value();
+      if (lost(boat)) {
+        if (owes_reply) reply_failure(ArrivalReply{run, ev.id}, boat, mission_of(boat).lost);
+        continue;
+      }
+      fn(proxy, boat);
     }
   };
   rt.on_output("ProxyExecutePath", [this, run, for_each_boat](const spn::OutputEvent& ev) {
     const spn::Value* paths = field_value(ev, "paths");
-    for_each_boat(ev, [&](spn::ProxyId proxy, BoatIndex boat) {
+    for_each_boat(ev, /*owes_reply=*/true, [&](spn::ProxyId proxy, BoatIndex boat) {
       std::vector<Vec2> path;
       if (paths) {
         const auto it = paths->as_proxy_paths().find(proxy);
@@ -74,7 +88,7 @@ void MissionRun::register_handlers(RunIndex run) {
   });
   rt.on_output("ProxyGotoPoint", [this, run, for_each_boat](const spn::OutputEvent& ev) {
     const spn::Value* point = field_value(ev, "point");
-    for_each_boat(ev, [&](spn::ProxyId /*proxy*/, BoatIndex boat) {
+    for_each_boat(ev, /*owes_reply=*/true, [&](spn::ProxyId /*proxy*/, BoatIndex boat) {
       const std::optional<Vec2> target =
           point ? std::optional<Vec2>(to_vec2(point->as_point())) : std::nullopt;
       const Order order = order_from(run, ev);
@@ -84,7 +98,7 @@ void MissionRun::register_handlers(RunIndex run) {
     });
   });
   rt.on_output("ProxyResumePath", [this, run, for_each_boat](const spn::OutputEvent& ev) {
-    for_each_boat(ev, [&](spn::ProxyId /*proxy*/, BoatIndex boat) {
+    for_each_boat(ev, /*owes_reply=*/true, [&](spn::ProxyId /*proxy*/, BoatIndex boat) {
       const Order order = order_from(run, ev);
       command(run, boat, [this, boat, order] {
         reply_arrival(mission_of(boat).proxy.resume(sim_, order), boat);
@@ -98,7 +112,7 @@ void MissionRun::register_handlers(RunIndex run) {
     if (point) given = to_vec2(point->as_point());
     std::optional<double> r;
     if (radius && radius->as_double() > 0.0) r = radius->as_double();
-    for_each_boat(ev, [&](spn::ProxyId /*proxy*/, BoatIndex boat) {
+    for_each_boat(ev, /*owes_reply=*/false, [&](spn::ProxyId /*proxy*/, BoatIndex boat) {
       const Order order = order_from(run, ev);
       command(run, boat, [this, boat, order, given, r] {
         // No point: hold where the boat's last path ended (its own point), else where it is.
@@ -109,7 +123,7 @@ void MissionRun::register_handlers(RunIndex run) {
     });
   });
   rt.on_output("ProxyEmergencyAbort", [this, run, for_each_boat](const spn::OutputEvent& ev) {
-    for_each_boat(ev, [&](spn::ProxyId /*proxy*/, BoatIndex boat) {
+    for_each_boat(ev, /*owes_reply=*/false, [&](spn::ProxyId /*proxy*/, BoatIndex boat) {
       const Order order = order_from(run, ev);
       command(run, boat, [this, boat, order] { mission_of(boat).proxy.stop(sim_, order); });
     });
@@ -128,7 +142,7 @@ void MissionRun::register_handlers(RunIndex run) {
     r.class_name = "AllocationResponse";
     r.cause = ev.id;
     r.fields["assignment"] =
-        spn::Value::proxy_paths(services_->allocate(token_positions(run, ev), open));
+        spn::Value::proxy_paths(services_->allocate(usable_positions(run, ev), open));
     post(run, std::move(r));
   });
   rt.on_output("PathRequest", [this, run](const spn::OutputEvent& ev) {
@@ -137,7 +151,7 @@ void MissionRun::register_handlers(RunIndex run) {
     r.class_name = "PathResponse";
     r.cause = ev.id;
     r.fields["paths"] = spn::Value::proxy_paths(
-        assignment ? services_->plan_paths(token_positions(run, ev), assignment->as_proxy_paths())
+        assignment ? services_->plan_paths(usable_positions(run, ev), assignment->as_proxy_paths())
                    : spn::ProxyPaths{});
     post(run, std::move(r));
   });
@@ -151,7 +165,7 @@ void MissionRun::register_handlers(RunIndex run) {
     r.class_name = "AssembleLocationResponse";
     r.cause = ev.id;
     r.fields["paths"] =
-        spn::Value::proxy_paths(services_->assemble(token_positions(run, ev), c, s));
+        spn::Value::proxy_paths(services_->assemble(usable_positions(run, ev), c, s));
     post(run, std::move(r));
   });
 
@@ -167,7 +181,7 @@ void MissionRun::register_handlers(RunIndex run) {
     if (!name || name->as_string() != "battery_swap") return;
     const spn::Value* duration = field_value(ev, "duration_s");
     const double due = sim_.time_s() + (duration ? std::max(0.0, duration->as_double()) : 0.0);
-    for (const auto& [proxy, position] : token_positions(run, ev)) {
+    for (const auto& [proxy, position] : usable_positions(run, ev)) {
       swaps_.push_back(PendingSwap{boat_of(run, proxy).value(), due});
     }
   });

@@ -23,6 +23,7 @@ void MissionRun::handle_sim_events() {
     if (e.boat < 0) continue;
     const BoatIndex boat{e.boat};
     BoatMission& m = mission_of(boat);
+    if (!m.lost.empty()) continue;  // out of the mission: what it does no longer matters
     switch (e.kind) {
       case sim::SimEventKind::kWaypointReached: {
         const int loc = m.proxy.on_waypoint_reached(e.as<sim::WaypointReached>().index);
@@ -65,14 +66,13 @@ void MissionRun::handle_sim_events() {
           m.stranded = true;
           stranded_.push_back(boat);
         }
-        if (const auto failed = m.proxy.on_failure(); failed && run_active(failed->run)) {
-          const spn::ProxyId p = proxy_of(failed->run, boat);
-          if (p >= 0) {
-            spn::InputEvent ev = proxy_reply("ProxyPathFailed", failed->cause, p);
-            ev.fields["reason"] = spn::Value::string("battery empty");
-            post(failed->run, std::move(ev));
-          }
-        }
+        reply_failure(m.proxy.on_failure(), boat, "battery empty");
+        break;
+      case sim::SimEventKind::kCapsized:
+        lose_boat(boat, "capsized");
+        break;
+      case sim::SimEventKind::kGrounded:
+        lose_boat(boat, "grounded");
         break;
       case sim::SimEventKind::kBatteryRecharged:
         operator_->on_recharged(boat);
@@ -81,6 +81,28 @@ void MissionRun::handle_sim_events() {
         break;
     }
   }
+}
+
+void MissionRun::reply_failure(const std::optional<ArrivalReply>& failed, BoatIndex boat,
+                               const std::string& reason) {
+  if (!failed || !runs_.contains(failed->run) || !run_active(failed->run)) return;
+  const spn::ProxyId p = proxy_of(failed->run, boat);
+  if (p < 0) return;
+  spn::InputEvent ev = proxy_reply("ProxyPathFailed", failed->cause, p);
+  ev.fields["reason"] = spn::Value::string(reason);
+  post(failed->run, std::move(ev));
+}
+
+void MissionRun::lose_boat(BoatIndex boat, const std::string& reason) {
+  BoatMission& m = mission_of(boat);
+  if (!m.lost.empty()) return;
+  m.lost = reason;
+  lost_.push_back(boat);
+  // Nothing waits for it any more: no order after a battery swap, no swap, no help.
+  m.deferred_order = nullptr;
+  m.help_hold = false;
+  std::erase_if(swaps_, [&](const PendingSwap& s) { return s.boat == boat; });
+  reply_failure(m.proxy.on_lost(), boat, reason);
 }
 
 void MissionRun::reply_arrival(const std::optional<ArrivalReply>& arrival, BoatIndex boat) {
@@ -113,6 +135,7 @@ void MissionRun::observe_positions() {
   const world::WorldSpec& world = sim_.scenario().world;
   for (BoatIndex b : joined_) {
     BoatMission& m = mission_of(b);
+    if (!m.lost.empty()) continue;  // out of the mission: nothing it observes matters
     const Vec2 here = boat_position(b);
     for (const world::NamedArea& area : world.areas) {
       const bool in = contains(area.polygon, here);

@@ -33,6 +33,7 @@ sim::BoatMissionState MissionRun::mission_state(BoatIndex b) const {
   const bool assemble = o.plan == "assemble";
   const bool recharge = o.plan == "recharge";
   const bool traverse = o.plan.find("traverse") != std::string::npos;
+  if (lost(b)) return boat(b).lost == "grounded" ? State::kAground : State::kCapsized;
   if (completed_at_s_) return State::kDone;
   if (swapping) return State::kRecharging;
   if (o.kind == OrderKind::kStopped) return State::kWaiting;  // holding where the abort left it
@@ -77,6 +78,7 @@ MissionStats MissionRun::stats() const {
   s.max_inside = operator_->max_inside();
   s.inside_at_intervention = operator_->inside_at_intervention();
   for (BoatIndex b : stranded_) s.stranded_boats.push_back(boat_name(b));
+  for (BoatIndex b : lost_) s.lost_boats.push_back(boat_name(b));
   if (help_desk_) s.help_queue = help_desk_->stats();
   for (int b = 0; b < boat_count(); ++b) {
     const BoatMission& m = boat(BoatIndex{b});
@@ -86,6 +88,7 @@ MissionStats MissionRun::stats() const {
     bs.idle_s = m.idle_s;
     bs.recharges = m.recharges;
     bs.stranded = m.stranded;
+    bs.lost = m.lost;
     s.recharges += m.recharges;
     s.boats.push_back(std::move(bs));
   }

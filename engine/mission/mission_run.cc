@@ -234,10 +234,22 @@ std::string MissionRun::stranded_text() const {
   return out;
 }
 
+std::string MissionRun::lost_text() const {
+  if (lost_.empty()) return "";
+  const BoatIndex b = lost_.front();
+  const Vec2 here = boat_position(b);
+  char buf[96];
+  std::snprintf(buf, sizeof buf, " at (%.1f, %.1f)", here.x(), here.y());
+  std::string out = boat_name(b);
+  out += boat(b).lost == "grounded" ? " ran aground" : " capsized";
+  out += buf;
+  return out;
+}
+
 void MissionRun::account_idle() {
   if (completed_at_s_) return;
   for (BoatIndex b : joined_) {
-    if (!boat_moving(b)) {  // stopped, drifting or holding station: not travelling
+    if (!boat_moving(b) && !lost(b)) {  // stopped, drifting or holding station: not travelling
       mission_of(b).idle_s += control_period_s_;
     }
   }

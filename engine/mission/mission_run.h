@@ -48,6 +48,12 @@ class MissionRun : public sim::ControlHook, public sim::StepObserver, public Mis
   bool stranded() const { return !stranded_.empty(); }
   // "<boat> at (x, y), <d> m from the nearest station" for the first stranded boat.
   std::string stranded_text() const;
+  // A boat capsized or ran aground: it is out of the mission for good, its proxy answered
+  // ProxyPathFailed for the path it was on, and the run ends (end_reason()) unless the plan
+  // already completed.
+  bool boat_lost() const { return !lost_.empty(); }
+  // "<boat> capsized at (x, y)" (or "ran aground") for the first boat lost.
+  std::string lost_text() const;
   MissionStats stats() const;
   // Visits per location (index into the mission's location list), for tests.
   const std::vector<int>& visit_counts() const { return visit_counts_; }
@@ -118,6 +124,13 @@ class MissionRun : public sim::ControlHook, public sim::StepObserver, public Mis
                   const std::map<std::string, spn::Value>& fields);
   void announce_conditions(RunIndex run);
   void reply_arrival(const std::optional<ArrivalReply>& reply, BoatIndex boat);
+  // Answers the path or goto `failed` (if any, and its run still runs) with ProxyPathFailed
+  // {reason}.
+  void reply_failure(const std::optional<ArrivalReply>& failed, BoatIndex boat,
+                     const std::string& reason);
+  // The boat capsized or ran aground (`reason`: "capsized", "grounded"): out of the mission.
+  void lose_boat(BoatIndex boat, const std::string& reason);
+  bool lost(BoatIndex boat) const { return !boats_.at(boat.slot()).lost.empty(); }
   static spn::InputEvent proxy_reply(const char* cls, spn::OutputId cause, spn::ProxyId proxy);
   // mission_help.cc: the help queue. The boat raises a request and decides; a joined boat holds
   // station (its orders wait) until every request of it is served, then goes on.
@@ -134,6 +147,9 @@ class MissionRun : public sim::ControlHook, public sim::StepObserver, public Mis
   void release_deferred(BoatIndex boat);
   std::vector<std::pair<spn::ProxyId, Vec2>> token_positions(RunIndex run,
                                                              const spn::OutputEvent& ev) const;
+  // token_positions without the boats out of the mission: what the agent services plan for.
+  std::vector<std::pair<spn::ProxyId, Vec2>> usable_positions(RunIndex run,
+                                                              const spn::OutputEvent& ev) const;
   Order order_from(RunIndex run, const spn::OutputEvent& ev) const;
   // mission_records.cc: trace records of plans and boats.
   void record_plan_status(const PlanRun& run, sim::PlanRunStatus status);
@@ -161,6 +177,7 @@ class MissionRun : public sim::ControlHook, public sim::StepObserver, public Mis
   bool announced_ = false;     // the `locations` record was written
   std::optional<double> completed_at_s_;
   std::vector<BoatIndex> stranded_;  // in the order they ran flat
+  std::vector<BoatIndex> lost_;      // capsized or aground, in the order it happened
   int plan_starts_ = 0;
   double control_period_s_ = 0.0;
 };

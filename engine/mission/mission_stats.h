@@ -18,6 +18,7 @@ struct BoatMissionStats {
   double idle_s = 0.0;  // not travelling (stopped, drifting, holding) before the plan finished
   int recharges = 0;
   bool stranded = false;  // its battery emptied away from a station
+  std::string lost;       // "capsized" or "grounded": out of the mission ("" when not)
 };
 
 // The help queue's figures (mission.help_queue; by type in Table 6.1's order: battery_recharge,
@@ -47,6 +48,7 @@ struct MissionStats {
   int max_inside = 0;                       // most boats inside the dangerous area at once
   std::vector<int> inside_at_intervention;  // boats inside at each of those incidents
   std::vector<std::string> stranded_boats;  // boats whose battery emptied away from a station
+  std::vector<std::string> lost_boats;      // boats that capsized or ran aground, in that order
   std::vector<BoatMissionStats> boats;
   std::optional<HelpQueueStats> help_queue;                        // with mission.help_queue only
   std::vector<std::pair<std::string, std::string>> final_marking;  // "plan/place" -> tokens

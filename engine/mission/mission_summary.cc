@@ -12,7 +12,8 @@ nlohmann::ordered_json mission_summary_to_json(const MissionStats& s) {
                      {"locations_visited", b.locations_visited},
                      {"idle_s", b.idle_s},
                      {"recharges", b.recharges},
-                     {"stranded", b.stranded}});
+                     {"stranded", b.stranded},
+                     {"lost", b.lost}});
   }
   nlohmann::ordered_json marking = nlohmann::ordered_json::object();
   for (const auto& [place, tokens] : s.final_marking) marking[place] = tokens;
@@ -38,6 +39,8 @@ nlohmann::ordered_json mission_summary_to_json(const MissionStats& s) {
                                 {"inside_at_intervention", s.inside_at_intervention},
                                 {"stranded", static_cast<int>(s.stranded_boats.size())},
                                 {"stranded_boats", s.stranded_boats},
+                                {"lost", static_cast<int>(s.lost_boats.size())},
+                                {"lost_boats", s.lost_boats},
                                 {"boats", boats},
                                 {"final_marking", marking}};
   if (s.help_queue) {  // only with mission.help_queue: other summaries are unchanged
@@ -75,8 +78,9 @@ std::string mission_summary_text(const MissionStats& s) {
   out += "\n";
   for (const BoatMissionStats& b : s.boats) {
     std::snprintf(buf, sizeof buf,
-                  "    %-12s %3d locations visited, idle %7.1f s, %d recharges%s\n", b.name.c_str(),
-                  b.locations_visited, b.idle_s, b.recharges, b.stranded ? ", stranded" : "");
+                  "    %-12s %3d locations visited, idle %7.1f s, %d recharges%s%s%s\n",
+                  b.name.c_str(), b.locations_visited, b.idle_s, b.recharges,
+                  b.stranded ? ", stranded" : "", b.lost.empty() ? "" : ", ", b.lost.c_str());
     out += buf;
   }
   if (s.help_queue) {

@@ -75,6 +75,7 @@ void ScenarioRun::build(const RunOverrides& o) {
 bool ScenarioRun::finished() const {
   if (sim_->finished()) return true;
   if (mission_ && mission_->stranded() && !mission_->plan_completed()) return true;
+  if (mission_ && mission_->boat_lost() && !mission_->plan_completed()) return true;
   return mission_ && mission_->plan_completed() && scenario_->mission->end_when_complete;
 }
 
@@ -90,6 +91,9 @@ sim::EndReason ScenarioRun::end_reason() const {
   }
   if (mission_ && mission_->stranded() && !mission_->plan_completed()) {
     return sim::EndReason::stranded(mission_->stranded_text());
+  }
+  if (mission_ && mission_->boat_lost() && !mission_->plan_completed()) {
+    return sim::EndReason::boat_lost(mission_->lost_text());
   }
   if (sim_->tick() < sim_->duration_ticks()) return {sim::EndKind::kIdle};
   return {sim::EndKind::kDuration};

@@ -40,14 +40,15 @@ class ScenarioRun {
 
   void add_observer(sim::StepObserver* observer) { sim_->add_observer(observer); }
   // The duration is reached, the scenario's stop-when-idle holds, the plan completed and the
-  // mission ends with it (end_when_complete), or a boat ran flat away from a station (the plan
-  // can no longer complete: the run ends "stranded").
+  // mission ends with it (end_when_complete), a boat ran flat away from a station (the plan
+  // can no longer complete: the run ends "stranded"), or a boat capsized or ran aground (once the
+  // plan has heard of it: the run ends "boat_lost").
   bool finished() const;
   void step() { sim_->step(); }
   // Steps until finished(); returns the end reason (see end_reason()). Nothing is recorded: a run
   // with outputs, a stop request or a summary is a session::RunSession.
   sim::EndReason run_to_end();
-  // kPlanCompleted, kStranded, kIdle or kDuration (for a run that finished).
+  // kPlanCompleted, kStranded, kBoatLost, kIdle or kDuration (for a run that finished).
   sim::EndReason end_reason() const;
 
  private:

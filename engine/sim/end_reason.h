@@ -1,14 +1,14 @@
 // How a run ended, as the trace's `end` record, the summary's `end_reason` and the exit status
 // say it: "duration", "idle", "plan_completed", "interrupted", "stranded: <which boat, where>" (a
-// mission boat ran flat away from a station, so the plan cannot complete) or "error: <what went
-// wrong>".
+// mission boat ran flat away from a station, so the plan cannot complete), "boat_lost: <which boat,
+// how, where>" (a mission boat capsized or ran aground) or "error: <what went wrong>".
 #pragma once
 
 #include <string>
 
 namespace flotilla::sim {
 
-enum class EndKind { kDuration, kIdle, kPlanCompleted, kInterrupted, kStranded, kError };
+enum class EndKind { kDuration, kIdle, kPlanCompleted, kInterrupted, kStranded, kBoatLost, kError };
 
 struct EndReason {
   EndReason() = default;
@@ -23,9 +23,14 @@ struct EndReason {
     r.error = std::move(what);
     return r;
   }
+  static EndReason boat_lost(std::string what) {
+    EndReason r(EndKind::kBoatLost);
+    r.error = std::move(what);
+    return r;
+  }
 
   EndKind kind = EndKind::kDuration;
-  std::string error;  // for kError: what went wrong; for kStranded: which boat and where
+  std::string error;  // kError: what went wrong; kStranded, kBoatLost: which boat, how, where
 
   // The text of the trace's end record and of the summary.
   std::string text() const {
@@ -40,6 +45,8 @@ struct EndReason {
         return "interrupted";
       case EndKind::kStranded:
         return "stranded: " + error;
+      case EndKind::kBoatLost:
+        return "boat_lost: " + error;
       case EndKind::kError:
         break;
     }

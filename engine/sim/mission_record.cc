@@ -28,10 +28,11 @@ constexpr std::array<OperatorActionKind, 6> kActions = {
     OperatorActionKind::kSelectBoats,      OperatorActionKind::kCreateLocations,
     OperatorActionKind::kTriggerInterrupt, OperatorActionKind::kEndInterrupt,
     OperatorActionKind::kAbortPlan,        OperatorActionKind::kStartPlan};
-constexpr std::array<BoatMissionState, 8> kStates = {
+constexpr std::array<BoatMissionState, 10> kStates = {
     BoatMissionState::kIdle,       BoatMissionState::kVisiting, BoatMissionState::kAssembling,
     BoatMissionState::kRecharging, BoatMissionState::kWaiting,  BoatMissionState::kTraversing,
-    BoatMissionState::kHolding,    BoatMissionState::kDone};
+    BoatMissionState::kHolding,    BoatMissionState::kDone,     BoatMissionState::kCapsized,
+    BoatMissionState::kAground};
 constexpr std::array<MissionRecordKind, kMissionRecordKinds> kKinds = {
     MissionRecordKind::kLocations,
     MissionRecordKind::kLocationVisited,
@@ -206,6 +207,10 @@ const char* to_string(BoatMissionState s) {
       return "holding";
     case BoatMissionState::kDone:
       return "done";
+    case BoatMissionState::kCapsized:
+      return "capsized";
+    case BoatMissionState::kAground:
+      return "aground";
   }
   return "?";
 }

@@ -45,7 +45,9 @@ enum class BoatMissionState {
   kWaiting,
   kTraversing,
   kHolding,
-  kDone
+  kDone,
+  kCapsized,  // out of the mission for good (the boat's Capsized event)
+  kAground,   // out of the mission for good (the boat's Grounded event)
 };
 const char* to_string(BoatMissionState s);  // "idle", "visiting", ...
 std::optional<BoatMissionState> boat_mission_state_from_string(const std::string& name);
