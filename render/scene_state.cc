@@ -80,7 +80,10 @@ std::string mode_name(int mode) {
 }
 
 bool SceneStateCursor::follows(const sim::Trace& trace, double time_s) const {
-  if (trace_ != &trace || time_s < time_s_ || next_ > trace.mission.size()) return false;
+  if (trace_ != &trace || time_s < time_s_ || next_ > trace.mission.size() ||
+      next_event_ > trace.events.size()) {
+    return false;
+  }
   if (next_ == 0) return true;
   return last_ && *last_ == trace.mission[next_ - 1];
 }
@@ -88,6 +91,8 @@ bool SceneStateCursor::follows(const sim::Trace& trace, double time_s) const {
 void SceneStateCursor::restart(const sim::Trace& trace) {
   trace_ = &trace;
   next_ = 0;
+  next_event_ = 0;
+  out_of_run_.clear();
   last_.reset();
   boat_names_.clear();
   for (const sim::TraceBoat& b : trace.header.boats) boat_names_.push_back(b.name);
@@ -175,6 +180,13 @@ SceneState SceneStateCursor::at(const sim::Trace& trace, double time_s, double t
     ++next_;
   }
   if (next_ != first) last_ = trace.mission[next_ - 1];
+  // Capsizes and groundings up to t (the simulation's own events: with or without a mission).
+  while (next_event_ < trace.events.size() && trace.events[next_event_].time_s <= time_s) {
+    const sim::SimEvent& e = trace.events[next_event_++];
+    if (e.boat < 0 || e.boat >= static_cast<int>(boat_names_.size())) continue;
+    if (e.kind == sim::SimEventKind::kCapsized) out_of_run_.emplace_back(e.boat, "capsized");
+    if (e.kind == sim::SimEventKind::kGrounded) out_of_run_.emplace_back(e.boat, "aground");
+  }
 
   SceneState s;
   s.time_s = time_s;
@@ -199,6 +211,9 @@ SceneState SceneStateCursor::at(const sim::Trace& trace, double time_s, double t
     b.name = boat_names_[i];
     b.state = now.boats[i];
     b.state_text = boat_state_[i] ? *boat_state_[i] : mode_name(b.state.mode);
+    for (const auto& [boat, what] : out_of_run_) {
+      if (boat == static_cast<int>(i)) b.state_text = what;
+    }
     b.colour = boat_colour(static_cast<int>(i));
     b.trail_begin = std::min(trail_begin, trail_end);
     b.trail_end = trail_end;
@@ -208,6 +223,9 @@ SceneState SceneStateCursor::at(const sim::Trace& trace, double time_s, double t
   for (const Incident& x : incidents_) {
     const std::string name = sim::to_string(x.incident);
     s.incidents.push_back(x.boat.empty() ? name : name + " " + x.boat);
+  }
+  for (const auto& [boat, what] : out_of_run_) {
+    s.incidents.push_back(what + " " + boat_names_[static_cast<std::size_t>(boat)]);
   }
   s.operator_clicks = operator_clicks_;
   s.last_operator_action = last_operator_action_;

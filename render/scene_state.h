@@ -23,7 +23,9 @@ Rgba boat_colour(int index);
 struct BoatView {
   std::string name;
   sim::TraceBoatState state;  // interpolated at t
-  std::string state_text;     // the mission state when the mission records one, else the mode
+  // "capsized" or "aground" once its Capsized or Grounded event has happened, else the mission
+  // state when the mission records one, else the mode.
+  std::string state_text;
   Rgba colour{};
   // Trail: samples [trail_begin, trail_end) of the trace (times in [t - trail, t]), then `state`.
   std::size_t trail_begin = 0, trail_end = 0;
@@ -32,10 +34,12 @@ struct BoatView {
 struct SceneState {
   double time_s = 0.0;
   std::vector<BoatView> boats;
-  std::vector<int> location_visitor;   // per world location: the boat that visited it, -1 pending
-  std::vector<std::string> incidents;  // active incidents, oldest first ("battery_pullout alpha")
-  int operator_clicks = 0;             // clicks of every operator action so far
-  std::string last_operator_action;    // "" when none
+  std::vector<int> location_visitor;  // per world location: the boat that visited it, -1 pending
+  // Active incidents, oldest first ("battery_pullout alpha"), then the boats out of the run
+  // ("capsized alpha", "aground bravo"), in the order it happened.
+  std::vector<std::string> incidents;
+  int operator_clicks = 0;           // clicks of every operator action so far
+  std::string last_operator_action;  // "" when none
   // The operator's help queue ("help queue: 2 waiting (bravo battery_recharge, ...), 3 served,
   // 1 balked, 0 failed"); "" when the trace has no help records.
   std::string help_queue;
@@ -68,11 +72,13 @@ class SceneStateCursor {
 
   const sim::Trace* trace_ = nullptr;
   std::size_t next_ = 0;                    // first mission record not applied yet
+  std::size_t next_event_ = 0;              // first simulation event not looked at yet
   double time_s_ = 0.0;                     // of the last call
   std::optional<sim::MissionRecord> last_;  // the last record applied (to notice another trace)
   // What the records so far say.
   std::vector<std::string> boat_names_;
-  std::vector<std::optional<std::string>> boat_state_;  // per boat, when a record gave one
+  std::vector<std::optional<std::string>> boat_state_;   // per boat, when a record gave one
+  std::vector<std::pair<int, std::string>> out_of_run_;  // boat -> "capsized"/"aground", in order
   std::vector<int> location_visitor_;
   std::vector<Incident> incidents_;
   int operator_clicks_ = 0;

@@ -66,6 +66,24 @@ TEST(SceneState, WithoutMissionRecordsTheModeIsShown) {
   EXPECT_EQ(s.boats[1].state_text, "goto");
 }
 
+TEST(SceneState, ACapsizedOrGroundedBoatIsShownOutOfTheRun) {
+  sim::Trace t = testing::small_trace();
+  t.events.emplace_back(60, 6.0, 1, sim::SimEventKind::kCapsized);
+  t.events.emplace_back(110, 11.0, 0, sim::SimEventKind::kGrounded, sim::Grounding{"shore", 2.0});
+  std::stable_sort(t.events.begin(), t.events.end(),
+                   [](const auto& a, const auto& b) { return a.time_s < b.time_s; });
+  const SceneState before = make_scene_state(t, 5.9, 10);
+  EXPECT_NE(before.boats[1].state_text, "capsized");
+  EXPECT_TRUE(before.incidents.empty());
+  const SceneState s = make_scene_state(t, 12.0, 10);
+  EXPECT_EQ(s.boats[0].state_text, "aground") << "over the mission state";
+  EXPECT_EQ(s.boats[1].state_text, "capsized");
+  EXPECT_EQ(s.incidents,
+            (std::vector<std::string>{"battery_pullout blue", "capsized blue", "aground red"}));
+  t.mission.clear();  // without a mission too
+  EXPECT_EQ(make_scene_state(t, 6.0, 10).boats[1].state_text, "capsized");
+}
+
 TEST(SceneState, BoatsAreInterpolatedAndTrailsReachBack) {
   const sim::Trace t = testing::small_trace();
   const SceneState s = make_scene_state(t, 10.5, 4.0);
