@@ -1,6 +1,7 @@
 // The boat proxy on a simulated boat: a path stopped half-way resumes at its first unreached
 // waypoint (through a connecting leg), an order given again is not restarted from the beginning,
-// waypoints that are locations count as visits, and a finished path answers at once.
+// waypoints that are locations count as visits, and a finished path answers at once. A lost boat
+// (capsized, aground) answers its path's reply once and takes no order after.
 #include "engine/mission/boat_proxy.h"
 
 #include <gtest/gtest.h>
@@ -105,6 +106,30 @@ TEST(LocationIndex, FindsExactPositionsOnly) {
   const LocationIndex index({{1.0, 2.0}, {3.0, 4.0}});
   EXPECT_EQ(index.find(Vec2(3.0, 4.0)), 1);
   EXPECT_EQ(index.find(Vec2(3.0, 4.0001)), -1);
+}
+
+TEST(BoatProxy, ALostBoatOwesItsPathOnceAndTakesNoOrderAfter) {
+  ProxyFixture f;
+  const Order order{OrderKind::kPath, 0, 7, "clv", "execute"};
+  EXPECT_FALSE(f.proxy.execute_path(f.sim, order, {{40.0, 0.0}, {80.0, 0.0}}).has_value());
+  run_for(f.sim, 2.0);
+  const std::optional<ArrivalReply> owed = f.proxy.on_lost();
+  ASSERT_TRUE(owed.has_value());
+  EXPECT_EQ(owed->cause, 7u);
+  EXPECT_TRUE(f.proxy.lost());
+  EXPECT_FALSE(f.proxy.on_lost().has_value()) << "owed once";
+  // Every later order is ignored: no command reaches the boat.
+  f.sim.stop(0);
+  run_for(f.sim, 0.1);
+  EXPECT_FALSE(f.proxy.execute_path(f.sim, order, {{120.0, 0.0}}).has_value());
+  EXPECT_FALSE(f.proxy.resume(f.sim, order).has_value());
+  f.proxy.go_to(f.sim, Order{OrderKind::kGoto, 0, 8, "clv", "go"}, Vec2(60.0, 40.0));
+  f.proxy.station_keep(f.sim, Order{OrderKind::kStation, 0, 9, "clv", "hold"}, Vec2(0, 0), {});
+  f.proxy.stop(f.sim, Order{OrderKind::kStopped, 0, 10, "clv", "stop"});
+  f.proxy.hold_here(f.sim);
+  f.sim.step();
+  EXPECT_EQ(f.sim.controller(0).mode(), sim::ControlMode::kIdle);
+  EXPECT_EQ(f.proxy.order().kind, OrderKind::kNone);
 }
 
 }  // namespace
