@@ -118,6 +118,10 @@ struct ControlParams {
   double station_radius_m = 3.0;      // station keeping: the radius to stay within (default)
   double station_hysteresis_m = 1.5;  // motors on when drifted beyond radius - hysteresis; off
                                       // again within 0.4 radius with the bow into the current
+  // Boat-boat avoidance (ORCA, engine/sim/collision_avoidance.h) while following paths.
+  bool avoidance = true;
+  double avoidance_margin_m = 1.0;         // added to the collision box's bounding circle
+  double avoidance_time_horizon_s = 10.0;  // collisions further ahead are not avoided yet
 };
 
 struct BoatModel {

@@ -206,6 +206,9 @@ void read_control(const YamlValue& v, ControlParams& c, DiagnosticSink& sink) {
   read_number(r, "speed_kp_s_per_m", c.speed_kp, kNonNegative);
   read_number(r, "station_radius_m", c.station_radius_m, kPositive);
   read_number(r, "station_hysteresis_m", c.station_hysteresis_m, kNonNegative);
+  read_bool(r, "avoidance", c.avoidance);
+  read_number(r, "avoidance_margin_m", c.avoidance_margin_m, kNonNegative);
+  read_number(r, "avoidance_time_horizon_s", c.avoidance_time_horizon_s, kPositive);
   r.finish();
   if (c.station_hysteresis_m >= c.station_radius_m) {
     sink.error(v.where(), "control.station_hysteresis_m (" + format_number(c.station_hysteresis_m) +

@@ -5,6 +5,6 @@ flotilla_library(trace
   SOURCES sim_event.cc mission_record.cc trace_format.cc trace_reader.cc
   PRIVATE_DEPS nlohmann_json::nlohmann_json)
 flotilla_library(sim
-  SOURCES battery.cc boat_controller.cc path_tracking.cc simulation.cc trace_writer.cc csv_writer.cc run_summary.cc
+  SOURCES battery.cc boat_controller.cc collision_avoidance.cc path_tracking.cc simulation.cc trace_writer.cc csv_writer.cc run_summary.cc
           scenario_setup.cc
   PUBLIC_DEPS nlohmann_json::nlohmann_json)

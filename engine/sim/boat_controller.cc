@@ -13,6 +13,7 @@ constexpr double kMaxCorrection_rad = 0.9;        // largest bow offset from the
 constexpr double kFullCorrectionSpeed_mps = 1.2;  // below this the offset limit shrinks
 constexpr double kVelocityKi = 0.1;               // per s
 constexpr double kVelocityIntegralLimit_mps = 0.6;
+constexpr double kMinAvoidSpeed_mps = 1e-3;  // slowest velocity avoidance hands to the guidance
 // Speed and turning.
 constexpr double kSpeedIntegralLimit = 0.3;  // fraction of full fan speed
 constexpr double kSpeedKi = 0.15;            // per (m/s s)
@@ -174,7 +175,7 @@ physics::ActuatorCommand BoatController::steer(const physics::BoatKinematics& k,
   // that learns a steady cross-current; the correction turns the bow at most kMaxCorrection_rad off
   // the track, less at low speed where it would only make the hull skid.
   const Vec2 v_ground = k.velocity_world_mps.head<2>();
-  const Vec2 v_des = dir * speed_mps;
+  const Vec2 v_des = avoid(dir * speed_mps, speed_mps);
   const double track = std::atan2(v_des.y(), v_des.x());
   const Vec2 v_err = v_des - v_ground;
   velocity_integral_ += v_err * (kVelocityKi * dt_s);
@@ -186,6 +187,20 @@ physics::ActuatorCommand BoatController::steer(const physics::BoatKinematics& k,
   const double heading_d =
       track + std::clamp(wrap_angle(std::atan2(push.y(), push.x()) - track), -cap, cap);
   return actuate(k, heading_d, speed_mps, dt_s);
+}
+
+Vec2 BoatController::avoid(const Vec2& v_des, double& speed_mps) const {
+  if ((mode_ != ControlMode::kPath && mode_ != ControlMode::kGoto) ||
+      avoidance_.neighbours.empty()) {
+    return v_des;
+  }
+  Vec2 v = safe_velocity(avoidance_, v_des);
+  if (v == v_des) return v_des;  // nothing in the way: speed_mps stays as it was, bit for bit
+  // Told to stop: keep the bow along the wanted track (a heading from a zero vector is arbitrary).
+  const double n = v_des.norm();
+  if (v.norm() < kMinAvoidSpeed_mps && n > 0.0) v = v_des * (kMinAvoidSpeed_mps / n);
+  speed_mps = v.norm();
+  return v;
 }
 
 physics::ActuatorCommand BoatController::actuate(const physics::BoatKinematics& k, double heading_d,

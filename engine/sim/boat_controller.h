@@ -12,6 +12,7 @@
 #include "engine/model/boat_model.h"
 #include "engine/physics/actuators.h"
 #include "engine/physics/water_world.h"
+#include "engine/sim/collision_avoidance.h"
 #include "engine/sim/path_tracking.h"
 
 namespace flotilla::sim {
@@ -53,6 +54,15 @@ class BoatController {
   // One control step: the command for the actuators now. Events are appended.
   physics::ActuatorCommand update(const physics::BoatKinematics& k, double dt_s,
                                   std::vector<ControlEvent>& events);
+
+  // Boat-boat avoidance (engine/sim/collision_avoidance.h): the simulation hands the boat itself
+  // and the other boats before every update(). An input without neighbours leaves it as it is.
+  void set_avoidance(AvoidanceInput input) { avoidance_ = std::move(input); }
+  // The wanted ground velocity made safe: the ORCA velocity closest to `v_des` while following a
+  // path or going to a point, with `speed_mps` set to its speed; `v_des` itself, and `speed_mps`
+  // untouched, otherwise (station keeping and idle boats are obstacles to the others, not
+  // avoiders) or when nothing is in the way. steer() calls it on its wanted ground velocity.
+  Vec2 avoid(const Vec2& v_des, double& speed_mps) const;
 
   ControlMode mode() const { return mode_; }
   // Waypoints not yet reached (for path and goto; empty otherwise).
@@ -99,6 +109,7 @@ class BoatController {
   Vec2 drift_mps_{0.0, 0.0};          // station keeping: drift velocity seen with motors off
   double released_s_ = 0.0;           // station keeping: time since the motors stopped
   PathTracking tracking_;
+  AvoidanceInput avoidance_;  // this control step's neighbours (set by the simulation)
 };
 
 }  // namespace flotilla::sim

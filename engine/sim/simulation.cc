@@ -176,13 +176,60 @@ void Simulation::apply_due_commands() {
   }
 }
 
+bool Simulation::avoids(std::size_t boat) const {
+  const BoatRuntime& b = boats_[boat];
+  const ControlMode m = b.controller.mode();
+  return scenario_.sim.avoidance && b.model->control.avoidance && !b.stats.capsized &&
+         (m == ControlMode::kPath || m == ControlMode::kGoto);
+}
+
+void Simulation::set_avoidance_inputs(const std::vector<physics::BoatKinematics>& ks) {
+  // Every boat as a circle at its collision box's centre, moving at its ground velocity; all of
+  // them taken before any controller runs, so each boat of a pair sees the same picture.
+  std::vector<AvoidanceBody> bodies;
+  bodies.reserve(boats_.size());
+  for (std::size_t i = 0; i < boats_.size(); ++i) {
+    const model::BoatModel& m = *boats_[i].model;
+    const physics::BoatKinematics& k = ks[i];
+    const Vec2 c = m.collision_center_m.head<2>();
+    const double cy = std::cos(k.yaw_rad);
+    const double sy = std::sin(k.yaw_rad);
+    AvoidanceBody body;
+    body.position_m =
+        k.position_m.head<2>() + Vec2(cy * c.x() - sy * c.y(), sy * c.x() + cy * c.y());
+    body.velocity_mps = k.velocity_world_mps.head<2>();
+    body.radius_m = 0.5 * m.collision_box_m.head<2>().norm() + m.control.avoidance_margin_m;
+    bodies.push_back(body);
+  }
+  for (std::size_t i = 0; i < boats_.size(); ++i) {
+    AvoidanceInput in;
+    if (avoids(i)) {
+      const model::ControlParams& c = boats_[i].model->control;
+      in.self = bodies[i];
+      in.params.time_horizon_s = c.avoidance_time_horizon_s;
+      in.params.control_period_s = control_divisor_ * dt_s_;
+      in.params.max_speed_mps = c.cruise_speed_mps;
+      in.neighbours.reserve(boats_.size() - 1);
+      for (std::size_t j = 0; j < boats_.size(); ++j) {  // boat-index order
+        if (j != i) in.neighbours.push_back(AvoidanceNeighbour{bodies[j], avoids(j)});
+      }
+    }
+    boats_[i].controller.set_avoidance(std::move(in));
+  }
+}
+
 void Simulation::control_step() {
   if (hook_) hook_->on_control_tick(*this);
   const double period = control_divisor_ * dt_s_;
+  std::vector<physics::BoatKinematics> ks;
+  ks.reserve(boats_.size());
+  for (std::size_t i = 0; i < boats_.size(); ++i)
+    ks.push_back(world_->kinematics(static_cast<int>(i)));
+  set_avoidance_inputs(ks);
   for (std::size_t i = 0; i < boats_.size(); ++i) {
     BoatRuntime& b = boats_[i];
     const int id = static_cast<int>(i);
-    const physics::BoatKinematics k = world_->kinematics(id);
+    const physics::BoatKinematics& k = ks[i];
     const Vec2 pos = k.position_m.head<2>();
     const double moved = (pos - b.last_position).norm();
     b.last_position = pos;

@@ -120,6 +120,10 @@ class Simulation {
   struct BoatRuntime;
   void apply_due_commands();
   void control_step();
+  // Boat-boat avoidance: whether boat `boat` avoids now (scenario and model keys on, following a
+  // path or going to a point, not capsized), and each boat's neighbours for this control step.
+  bool avoids(std::size_t boat) const;
+  void set_avoidance_inputs(const std::vector<physics::BoatKinematics>& ks);
   // Full fidelity: a boat tilted beyond its model's capsize angle is out (thrust cut, no control).
   void check_capsizes();
   void emit(int boat, SimEventKind kind, SimEventPayload payload = {});

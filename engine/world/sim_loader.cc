@@ -93,6 +93,7 @@ SimSettings read_sim(const LayeredValue& value, DiagnosticSink& sink) {
   s.control_rate_hz = m.number("control_rate_hz", rate_bounds(), s.control_rate_hz);
   s.record_rate_hz = m.number("record_rate_hz", rate_bounds(), s.record_rate_hz);
   s.stop_when_idle = m.optional_bool("stop_when_idle", s.stop_when_idle);
+  s.avoidance = m.optional_bool("avoidance", s.avoidance);
   const SourceLocation dt_where = dt ? m.get("dt_s").where() : SourceLocation{};
   check_rate(m, "control_rate_hz", s.control_rate_hz, s.dt_s, dt_where);
   check_rate(m, "record_rate_hz", s.record_rate_hz, s.dt_s, dt_where);

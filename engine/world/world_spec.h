@@ -133,6 +133,7 @@ struct SimSettings {
   double control_rate_hz = 20.0;  // controllers run every round(1/(rate dt)) ticks
   double record_rate_hz = 10.0;   // recorder samples boat states at this rate
   bool stop_when_idle = false;    // end early once every boat finished its commands
+  bool avoidance = true;          // boat-boat avoidance for boats whose model has it on
 };
 
 struct ScenarioSpec {

@@ -67,3 +67,6 @@ control:
   speed_kp_s_per_m: 0.8
   station_radius_m: 3.0
   station_hysteresis_m: 1.5
+  avoidance: true
+  avoidance_margin_m: 1.0
+  avoidance_time_horizon_s: 10.0

@@ -1,0 +1,108 @@
+// Boat-boat avoidance in the loop (physics, controllers, ORCA): two boats head-on and two crossing
+// at 90 degrees pass without contact with avoidance on, and collide with it off (so the tests can
+// fail); both fidelities.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "engine/sim/simulation.h"
+#include "tests/sim/sim_fixtures.h"
+
+namespace flotilla::sim {
+namespace {
+
+using testing::default_models;
+using testing::open_scenario;
+using world::Fidelity;
+
+struct Encounter {
+  int boat_contacts = 0;
+  double closest_m = 1e9;  // smallest centre distance
+  bool both_completed = false;
+};
+
+// Runs two boats along straight paths `a0 -> a1` and `b0 -> b1` (starting on their track's
+// heading) until both complete or `limit_s` passes.
+Encounter run_pair(Fidelity fidelity, bool avoidance, Vec2 a0, Vec2 a1, Vec2 b0, Vec2 b1,
+                   double limit_s = 120.0) {
+  world::ScenarioSpec s = open_scenario(2, fidelity, 400.0);
+  s.sim.avoidance = avoidance;
+  s.boats[0].position_m = a0;
+  s.boats[0].yaw_rad = std::atan2((a1 - a0).y(), (a1 - a0).x());
+  s.boats[1].position_m = b0;
+  s.boats[1].yaw_rad = std::atan2((b1 - b0).y(), (b1 - b0).x());
+  Simulation sim(s, default_models(s));
+  sim.follow_path(0, {a1}, 1.5, 2.0);
+  sim.follow_path(1, {b1}, 1.5, 2.0);
+  Encounter e;
+  int completed = 0;
+  const auto limit = static_cast<Tick>(limit_s / sim.dt_s());
+  while (completed < 2 && sim.tick() < limit) {
+    sim.step();
+    e.closest_m = std::min(
+        e.closest_m,
+        (sim.kinematics(0).position_m.head<2>() - sim.kinematics(1).position_m.head<2>()).norm());
+    for (const SimEvent& ev : sim.last_events()) {
+      e.boat_contacts += ev.kind == SimEventKind::kCollisionBoat;
+      completed += ev.kind == SimEventKind::kPathCompleted;
+    }
+  }
+  e.both_completed = completed == 2;
+  return e;
+}
+
+class Avoidance : public ::testing::TestWithParam<Fidelity> {};
+
+TEST_P(Avoidance, HeadOnBoatsPassWithoutContact) {
+  const Vec2 w(-40.0, 0.0);
+  const Vec2 e(40.0, 0.0);
+  const Encounter off = run_pair(GetParam(), false, w, e, e, w);
+  EXPECT_GE(off.boat_contacts, 1) << "without avoidance the boats must meet bow to bow";
+  const Encounter on = run_pair(GetParam(), true, w, e, e, w);
+  EXPECT_EQ(on.boat_contacts, 0);
+  // The hulls' bounding circles (0.56 m each) stay apart, and both boats get where they go.
+  EXPECT_GT(on.closest_m, 2.0 * 0.56);
+  EXPECT_TRUE(on.both_completed);
+}
+
+TEST_P(Avoidance, CrossingBoatsPassWithoutContact) {
+  // Both reach the crossing point (0, 0) at the same time.
+  const Encounter off = run_pair(GetParam(), false, {-40, 0}, {40, 0}, {0, -40}, {0, 40});
+  EXPECT_GE(off.boat_contacts, 1) << "without avoidance the boats must meet at the crossing";
+  const Encounter on = run_pair(GetParam(), true, {-40, 0}, {40, 0}, {0, -40}, {0, 40});
+  EXPECT_EQ(on.boat_contacts, 0);
+  EXPECT_GT(on.closest_m, 2.0 * 0.56);
+  EXPECT_TRUE(on.both_completed);
+}
+
+TEST_P(Avoidance, ABoatHoldingStationIsPassed) {
+  // Bravo holds station on alpha's track: alpha (the only avoider) goes round it.
+  world::ScenarioSpec s = open_scenario(2, GetParam(), 400.0);
+  s.boats[0].position_m = {-40.0, 0.0};
+  s.boats[1].position_m = {0.0, 0.0};
+  Simulation sim(s, default_models(s));
+  sim.follow_path(0, {{40.0, 0.0}}, 1.5, 2.0);
+  sim.station_keep(1, {0.0, 0.0}, 3.0);
+  int contacts = 0;
+  bool done = false;
+  const auto limit = static_cast<Tick>(120.0 / sim.dt_s());
+  while (!done && sim.tick() < limit) {
+    sim.step();
+    for (const SimEvent& ev : sim.last_events()) {
+      contacts += ev.kind == SimEventKind::kCollisionBoat;
+      done |= ev.kind == SimEventKind::kPathCompleted;
+    }
+  }
+  EXPECT_EQ(contacts, 0);
+  EXPECT_TRUE(done);
+}
+
+INSTANTIATE_TEST_SUITE_P(Fidelity, Avoidance, ::testing::Values(Fidelity::kFull, Fidelity::kPlanar),
+                         [](const auto& param_info) {
+                           return param_info.param == Fidelity::kFull ? std::string("Full")
+                                                                      : std::string("Planar");
+                         });
+
+}  // namespace
+}  // namespace flotilla::sim
