@@ -218,6 +218,22 @@ HalfPlane orca_half_plane(const AvoidanceBody& self, const AvoidanceNeighbour& o
   return HalfPlane{self.velocity_mps + share * u, normal};
 }
 
+HalfPlane shore_half_plane(const AvoidanceBody& self, const ShoreSegment& shore,
+                           const Vec2& preferred, double time_horizon_s) {
+  Vec2 nearest;
+  const double d = distance_to_segment(self.position_m, shore.a, shore.b, &nearest);
+  Vec2 towards;
+  if (d > 1e-9) {
+    towards = (nearest - self.position_m) / d;
+  } else {
+    const Vec2 along = shore.b - shore.a;  // on the segment: across it, either side
+    towards = along.norm() > 0.0 ? Vec2(-along.y(), along.x()).normalized() : Vec2(1.0, 0.0);
+  }
+  // v . towards <= limit  <=>  (v - towards * limit) . (-towards) >= 0
+  const double limit = std::max(preferred.dot(towards), (d - self.radius_m) / time_horizon_s);
+  return HalfPlane{towards * limit, -towards};
+}
+
 Vec2 safe_velocity(const AvoidanceInput& input, const Vec2& preferred) {
   const AvoidanceParams& prm = input.params;
   const double max_speed = std::max(prm.max_speed_mps, preferred.norm());
@@ -232,6 +248,11 @@ Vec2 safe_velocity(const AvoidanceInput& input, const Vec2& preferred) {
                                           passing_rule(input.self, n, prm.time_horizon_s)));
   }
   if (constraints.empty()) return preferred;
+  const double reach = input.self.radius_m + prm.time_horizon_s * max_speed;
+  for (const ShoreSegment& shore : input.shores) {
+    if (distance_to_segment(input.self.position_m, shore.a, shore.b) > reach) continue;
+    constraints.push_back(shore_half_plane(input.self, shore, preferred, prm.time_horizon_s));
+  }
   return solve_velocity_lp(constraints, preferred, max_speed).velocity;
 }
 

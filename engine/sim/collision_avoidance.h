@@ -11,6 +11,7 @@
 #pragma once
 
 #include <cstddef>
+#include <span>
 #include <vector>
 
 #include "engine/core/geometry.h"
@@ -66,10 +67,18 @@ struct AvoidanceParams {
   double max_speed_mps = 1.5;  // the speed disc of the linear program
 };
 
-// Everything one boat needs at one control step: itself and the other boats, in boat-index order.
+// A straight piece of shore (the water's edge, an island's or an obstacle's side).
+struct ShoreSegment {
+  Vec2 a{0.0, 0.0};
+  Vec2 b{0.0, 0.0};
+};
+
+// Everything one boat needs at one control step: itself, the other boats in boat-index order, and
+// the shore segments near it (in the world's order).
 struct AvoidanceInput {
   AvoidanceBody self;
   std::vector<AvoidanceNeighbour> neighbours;
+  std::span<const ShoreSegment> shores;  // not owned: the caller keeps them alive
   AvoidanceParams params;
 };
 
@@ -97,9 +106,18 @@ Passing passing_rule(const AvoidanceBody& self, const AvoidanceNeighbour& other,
 // negative number when they do not (0 when they overlap now).
 double time_to_contact(const AvoidanceBody& a, const AvoidanceBody& b, double horizon_s);
 
+// The half-plane that keeps avoidance from pushing a boat onto a shore: towards the segment's
+// nearest point (at distance d) the velocity may be at most (d - radius) / horizon, or what
+// `preferred` itself has towards it if that is more (the path follower's own way is not the
+// avoidance's business).
+HalfPlane shore_half_plane(const AvoidanceBody& self, const ShoreSegment& shore,
+                           const Vec2& preferred, double time_horizon_s);
+
 // The safe ground velocity closest to `preferred`: one ORCA half-plane per neighbour that could be
-// met within the horizon (neighbours in the input's order), solved with solve_velocity_lp.
-// Returns `preferred` unchanged (bit for bit) when it already satisfies every half-plane.
+// met within the horizon (neighbours in the input's order) and, when there is one, a shore
+// half-plane per shore segment within reach, solved with solve_velocity_lp. Returns `preferred`
+// unchanged (bit for bit) when it already satisfies every half-plane, and always when no
+// neighbour is in reach (the shores alone never change the path follower's velocity).
 Vec2 safe_velocity(const AvoidanceInput& input, const Vec2& preferred);
 
 }  // namespace flotilla::sim

@@ -65,6 +65,14 @@ SimEventPayload control_payload(const ControlEvent& e) {
   return {};
 }
 
+// The water's edge, then the islands and the obstacles, in the world's order.
+std::vector<const Polygon*> shore_polygons(const world::WorldSpec& w) {
+  std::vector<const Polygon*> out{&w.water};
+  for (const world::Obstacle& o : w.islands) out.push_back(&o.polygon);
+  for (const world::Obstacle& o : w.obstacles) out.push_back(&o.polygon);
+  return out;
+}
+
 }  // namespace
 
 Simulation::Simulation(world::ScenarioSpec scenario,
@@ -87,6 +95,13 @@ Simulation::Simulation(world::ScenarioSpec scenario,
   wo.dt_s = dt_s_;
   wo.apply_forces = !options_.bare_physics;
   world_ = std::make_unique<physics::WaterWorld>(scenario_.world, wo, &current_, &wind_);
+
+  for (const Polygon* poly : shore_polygons(scenario_.world)) {
+    const std::vector<Vec2>& pts = poly->points;
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+      shores_.push_back(ShoreSegment{pts[i], pts[(i + 1) % pts.size()]});
+    }
+  }
 
   const double control_period_s = control_divisor_ * dt_s_;
   boats_.reserve(scenario_.boats.size());
@@ -213,6 +228,7 @@ void Simulation::set_avoidance_inputs(const std::vector<physics::BoatKinematics>
       for (std::size_t j = 0; j < boats_.size(); ++j) {  // boat-index order
         if (j != i) in.neighbours.push_back(AvoidanceNeighbour{bodies[j], avoids(j)});
       }
+      in.shores = shores_;
     }
     boats_[i].controller.set_avoidance(std::move(in));
   }

@@ -139,6 +139,7 @@ class Simulation {
   fields::WindField wind_;
   std::unique_ptr<physics::WaterWorld> world_;
   std::vector<BoatRuntime> boats_;
+  std::vector<ShoreSegment> shores_;  // every edge of the water, the islands and the obstacles
   std::size_t next_command_ = 0;
   std::vector<SimEvent> events_;
   std::vector<MissionRecord> mission_records_;

@@ -123,8 +123,8 @@ TEST(Orca, AReciprocalPairIsCollisionFreeWithinTheHorizon) {
   };
   for (const auto& [a, b] : cases) {
     ASSERT_GE(time_to_contact(a, b, tau), 0.0) << "the case must start on a collision course";
-    const AvoidanceInput ia{a, {{b, true}}, {tau, 0.05, 1.5}};
-    const AvoidanceInput ib{b, {{a, true}}, {tau, 0.05, 1.5}};
+    const AvoidanceInput ia{a, {{b, true}}, {}, {tau, 0.05, 1.5}};
+    const AvoidanceInput ib{b, {{a, true}}, {}, {tau, 0.05, 1.5}};
     const Vec2 va = safe_velocity(ia, a.velocity_mps);
     const Vec2 vb = safe_velocity(ib, b.velocity_mps);
     // The optimum lies on the half-planes' boundaries: the new relative velocity grazes the
@@ -143,8 +143,8 @@ TEST(Orca, HeadOnBoatsBothTurnToStarboard) {
   const AvoidanceBody b = body({20, 0}, {-1.5, 0});
   EXPECT_EQ(passing_rule(a, {b, true}, 10.0), Passing::kStarboard);
   EXPECT_EQ(passing_rule(b, {a, true}, 10.0), Passing::kStarboard);
-  const Vec2 va = safe_velocity({a, {{b, true}}, {10.0, 0.05, 1.5}}, a.velocity_mps);
-  const Vec2 vb = safe_velocity({b, {{a, true}}, {10.0, 0.05, 1.5}}, b.velocity_mps);
+  const Vec2 va = safe_velocity({a, {{b, true}}, {}, {10.0, 0.05, 1.5}}, a.velocity_mps);
+  const Vec2 vb = safe_velocity({b, {{a, true}}, {}, {10.0, 0.05, 1.5}}, b.velocity_mps);
   EXPECT_LT(va.y(), -0.05) << "alpha (eastbound) turns south, to its right";
   EXPECT_GT(vb.y(), 0.05) << "bravo (westbound) turns north, to its right";
   // Slightly off the centre line to alpha's starboard side, the closest leg would have alpha pass
@@ -152,7 +152,7 @@ TEST(Orca, HeadOnBoatsBothTurnToStarboard) {
   const AvoidanceBody b2 = body({20, -2.0}, {-1.5, 0});
   EXPECT_EQ(passing_rule(a, {b2, true}, 10.0), Passing::kStarboard);
   EXPECT_GT(orca_half_plane(a, {b2, true}, 10.0, 0.05, Passing::kClosest).normal.y(), 0.0);
-  const Vec2 va2 = safe_velocity({a, {{b2, true}}, {10.0, 0.05, 1.5}}, a.velocity_mps);
+  const Vec2 va2 = safe_velocity({a, {{b2, true}}, {}, {10.0, 0.05, 1.5}}, a.velocity_mps);
   EXPECT_LT(va2.y(), 0.0);
 }
 
@@ -162,7 +162,7 @@ TEST(Orca, CrossingGiveWayPassesAstern) {
   const AvoidanceBody a = body({0, -10}, {0, 1.5});  // northbound
   const AvoidanceBody b = body({10, 0}, {-1.5, 0});  // westbound, on alpha's starboard bow
   EXPECT_EQ(passing_rule(a, {b, true}, 10.0), Passing::kStarboard);
-  const Vec2 va = safe_velocity({a, {{b, true}}, {10.0, 0.05, 1.5}}, a.velocity_mps);
+  const Vec2 va = safe_velocity({a, {{b, true}}, {}, {10.0, 0.05, 1.5}}, a.velocity_mps);
   EXPECT_GT(va.x(), 0.05) << "alpha turns east, towards bravo's stern";
 }
 
@@ -185,9 +185,36 @@ TEST(Orca, FarOrClearNeighboursLeaveThePreferredVelocityBitForBit) {
   const AvoidanceBody a = body({0, 0}, {1.5, 0});
   const Vec2 pref(1.5, 0.0);
   // Beyond the horizon's reach.
-  EXPECT_EQ(safe_velocity({a, {{body({200, 0}, {-1.5, 0}), true}}, {10.0, 0.05, 1.5}}, pref), pref);
+  EXPECT_EQ(safe_velocity({a, {{body({200, 0}, {-1.5, 0}), true}}, {}, {10.0, 0.05, 1.5}}, pref),
+            pref);
   // Near, but going away.
-  EXPECT_EQ(safe_velocity({a, {{body({-8, 0}, {-1.5, 0}), true}}, {10.0, 0.05, 1.5}}, pref), pref);
+  EXPECT_EQ(safe_velocity({a, {{body({-8, 0}, {-1.5, 0}), true}}, {}, {10.0, 0.05, 1.5}}, pref),
+            pref);
+}
+
+TEST(Orca, ShoresLimitTheDodgeNotThePathFollower) {
+  // A bank 3 m to the south (y = -3), radius 1.5, horizon 10 s: towards it at most 0.15 m/s,
+  const AvoidanceBody a = body({0, 0}, {1.5, 0});
+  const ShoreSegment bank{{-50, -3}, {50, -3}};
+  const HalfPlane h = shore_half_plane(a, bank, Vec2(1.5, 0.0), 10.0);
+  EXPECT_NEAR(violation(h, Vec2(1.0, -0.15)), 0.0, 1e-12);
+  EXPECT_GT(violation(h, Vec2(1.0, -0.5)), 0.0);
+  // unless the path follower itself heads that way faster.
+  const HalfPlane own = shore_half_plane(a, bank, Vec2(1.0, -1.0), 10.0);
+  EXPECT_NEAR(violation(own, Vec2(1.0, -1.0)), 0.0, 1e-12);
+  // Head-on with a boat coming the other way: without the bank alpha turns right, towards the bank
+  // faster than it allows; with it, no faster than that.
+  const AvoidanceBody b = body({20, 0}, {-1.5, 0});
+  AvoidanceInput in{a, {{b, true}}, {}, {10.0, 0.05, 1.5}};
+  const Vec2 free = safe_velocity(in, a.velocity_mps);
+  const std::vector<ShoreSegment> shores{bank};
+  in.shores = shores;
+  const Vec2 banked = safe_velocity(in, a.velocity_mps);
+  EXPECT_LT(free.y(), -0.15);
+  EXPECT_GE(banked.y(), -0.15 - 1e-9);
+  // The shores alone change nothing.
+  const AvoidanceInput alone{a, {}, shores, {10.0, 0.05, 1.5}};
+  EXPECT_EQ(safe_velocity(alone, Vec2(1.5, -1.0)), Vec2(1.5, -1.0));
 }
 
 TEST(Orca, OverlappingBoatsSeparate) {
@@ -197,7 +224,7 @@ TEST(Orca, OverlappingBoatsSeparate) {
   const AvoidanceBody b = body({2, 0}, {0, 0});
   const HalfPlane h = orca_half_plane(a, {b, true}, 10.0, 0.05, Passing::kClosest);
   EXPECT_LT(h.normal.x(), -0.99);
-  const Vec2 v = safe_velocity({a, {{b, true}}, {10.0, 0.05, 1.5}}, Vec2(1.0, 0.0));
+  const Vec2 v = safe_velocity({a, {{b, true}}, {}, {10.0, 0.05, 1.5}}, Vec2(1.0, 0.0));
   EXPECT_LT(v.x(), 0.0);
 }
 
