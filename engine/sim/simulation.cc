@@ -239,8 +239,9 @@ void Simulation::control_step() {
   const double period = control_divisor_ * dt_s_;
   std::vector<physics::BoatKinematics> ks;
   ks.reserve(boats_.size());
-  for (std::size_t i = 0; i < boats_.size(); ++i)
+  for (std::size_t i = 0; i < boats_.size(); ++i) {
     ks.push_back(world_->kinematics(static_cast<int>(i)));
+  }
   set_avoidance_inputs(ks);
   for (std::size_t i = 0; i < boats_.size(); ++i) {
     BoatRuntime& b = boats_[i];

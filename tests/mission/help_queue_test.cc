@@ -315,12 +315,14 @@ TEST(HelpQueueMission, ABalkedLosingConnectionRequestFailsWithItsProbability) {
 TEST(HelpQueueMission, DangerousAreaRequestsAreServedOneBoatAtATime) {
   // strait_danger: three boats enter the reeds within five seconds; each asks, waits its turn
   // (5 s per request, FIFO), and is sent through by the dangerous_area interrupt when served.
+  // Without boat-boat avoidance: with it the boats space themselves out on the way in and the
+  // third asks after the first was served (a queue of 2), which is not what this test is about.
   test_support::TempDir dir("flotilla-help-danger");
   std::string text = "format: flotilla-scenario/1\ninclude: ";
   text += testing::data_path("strait_danger.yaml");
   text +=
       "\nname: strait_danger_help\nmission:\n  help_queue: {types: {dangerous_area: {service: "
-      "{distribution: fixed, time_s: 5}}}}\n";
+      "{distribution: fixed, time_s: 5}}}}\nsim: {avoidance: false}\n";
   ScenarioRun run(dir.write("s.yaml", text));
   MissionRecorder rec;
   run.add_observer(&rec);

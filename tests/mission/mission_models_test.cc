@@ -123,13 +123,13 @@ TEST(MissionModels, StandardDangerousAreaResumesWhenAtMostOneBoatIsInside) {
   run.add_observer(&watch);
   const sim::EndReason end = run.run_to_end();
   const MissionStats s = run.mission()->stats();
-  // On this seed alpha then orbits a waypoint until its battery is empty (a controller orbit, see
-  // DISABLED_StandardDangerousAreaVisitsEveryLocation below): the run ends stranded with 7 of 9
-  // visited. It used to report plan_completed, a mission-layer bug fixed with notes/tables.md.
+  // Without boat-boat avoidance alpha then orbited a waypoint on this seed until its battery was
+  // empty (a controller orbit, see DISABLED_StandardDangerousAreaVisitsEveryLocation below): the
+  // run ended stranded with 7 of 9 visited. With avoidance (docs/physics.md, "Collision
+  // avoidance", on by default) the boats meet differently and the plan completes at 207 s.
   // (Seeds 1 and 2 complete but restart once with 2 boats inside: not analysed, notes/tables.md.)
-  ASSERT_EQ(end.text().rfind("stranded: alpha", 0), 0U)
+  ASSERT_TRUE(run.mission()->plan_completed())
       << end.text() << " at " << run.simulation().time_s() << " s";
-  EXPECT_FALSE(run.mission()->plan_completed());
   EXPECT_GE(s.danger_incidents, 1);
   ASSERT_EQ(s.inside_at_intervention.size(), static_cast<std::size_t>(s.danger_incidents));
   EXPECT_GE(s.inside_at_intervention.front(), 2);

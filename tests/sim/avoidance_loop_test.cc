@@ -24,8 +24,8 @@ struct Encounter {
 
 // Runs two boats along straight paths `a0 -> a1` and `b0 -> b1` (starting on their track's
 // heading) until both complete or `limit_s` passes.
-Encounter run_pair(Fidelity fidelity, bool avoidance, Vec2 a0, Vec2 a1, Vec2 b0, Vec2 b1,
-                   double limit_s = 120.0) {
+Encounter run_pair(Fidelity fidelity, bool avoidance, const Vec2& a0, const Vec2& a1,
+                   const Vec2& b0, const Vec2& b1, double limit_s = 120.0) {
   world::ScenarioSpec s = open_scenario(2, fidelity, 400.0);
   s.sim.avoidance = avoidance;
   s.boats[0].position_m = a0;

@@ -10,7 +10,7 @@
 namespace flotilla::sim {
 namespace {
 
-HalfPlane plane(Vec2 point, Vec2 normal) {
+HalfPlane plane(const Vec2& point, const Vec2& normal) {
   return HalfPlane{point, normal.normalized()};
 }
 
@@ -99,7 +99,7 @@ TEST(VelocityLp, FallbackMinimisesTheLargestViolationOfThree) {
   for (const HalfPlane& h : c) EXPECT_NEAR(violation(h, r.velocity), 1.0, 1e-9);
 }
 
-AvoidanceBody body(Vec2 p, Vec2 v, double r = 1.5) {
+AvoidanceBody body(const Vec2& p, const Vec2& v, double r = 1.5) {
   return AvoidanceBody{p, v, r};
 }
 
