@@ -123,6 +123,10 @@ class Simulation {
   struct BoatRuntime;
   void apply_due_commands();
   void control_step();
+  // Boat-boat avoidance: whether boat `boat` avoids now (scenario and model keys on, following a
+  // path or going to a point, not capsized), and each boat's neighbours for this control step.
+  bool avoids(std::size_t boat) const;
+  void set_avoidance_inputs(const std::vector<physics::BoatKinematics>& ks);
   // Full fidelity: a boat tilted beyond its model's capsize angle is out (thrust cut, no control).
   void check_capsizes();
   // A shore contact begun faster than the model's aground speed grounds the boat (out, the same).
@@ -142,6 +146,7 @@ class Simulation {
   fields::WindField wind_;
   std::unique_ptr<physics::WaterWorld> world_;
   std::vector<BoatRuntime> boats_;
+  std::vector<ShoreSegment> shores_;  // every edge of the water, the islands and the obstacles
   std::size_t next_command_ = 0;
   std::vector<SimEvent> events_;
   std::vector<MissionRecord> mission_records_;
