@@ -27,6 +27,11 @@ struct Outcome {
   bool summary_capsized = false;
 };
 
+// The run summary's boolean `key` of the first boat, as `--summary` writes it.
+bool summary_flag(const Simulation& sim, const char* key) {
+  return summary_to_json(summarize(sim, 1.0, "duration", {})).at("boats").at(0).at(key).get<bool>();
+}
+
 // A sharp zig-zag at full speed: the thrust line's roll and the turns tilt the hull.
 Outcome drive_hard(const model::BoatModel& m) {
   world::ScenarioSpec s = open_scenario(1, Fidelity::kFull);
@@ -41,11 +46,7 @@ Outcome drive_hard(const model::BoatModel& m) {
   }
   o.fan_rps_end = sim.actuators(0).fan_speed_rps[0];
   o.mode_end = sim.controller(0).mode();
-  o.summary_capsized = summary_to_json(summarize(sim, 1.0, "duration", {}))
-                           .at("boats")
-                           .at(0)
-                           .at("capsized")
-                           .get<bool>();
+  o.summary_capsized = summary_flag(sim, "capsized");
   return o;
 }
 
@@ -101,11 +102,7 @@ Impact ram_the_shore(const model::BoatModel& m, Fidelity f) {
   o.fan_rps_end = sim.actuators(0).fan_speed_rps[0];
   o.mode_end = sim.controller(0).mode();
   o.grounded = sim.stats(0).grounded;
-  o.summary_grounded = summary_to_json(summarize(sim, 1.0, "duration", {}))
-                           .at("boats")
-                           .at(0)
-                           .at("grounded")
-                           .get<bool>();
+  o.summary_grounded = summary_flag(sim, "grounded");
   return o;
 }
 
