@@ -190,12 +190,19 @@ class Explorer {
           layout_->set(next, p, static_cast<int>(v));
         }
         hashes_.push_back(PtStateStore::hash(next, layout_->words()));
-        store_->prefetch_slot(hashes_.back());
       }
     }
-    for (std::uint64_t h : hashes_) store_->prefetch_candidate(h);
+    // A software pipeline: the slot of successor k + 2d is fetched and the marking named by the
+    // slot of k + d while k is looked up, so that about 2d misses are in flight at any time
+    // without prefetching more than the caches keep.
+    constexpr std::size_t kAhead = 8;
+    const std::size_t n = hashes_.size();
+    for (std::size_t k = 0; k < std::min(n, 2 * kAhead); ++k) store_->prefetch_slot(hashes_[k]);
+    for (std::size_t k = 0; k < std::min(n, kAhead); ++k) store_->prefetch_candidate(hashes_[k]);
     bool hit_max = false;
-    for (std::size_t k = 0; k < hashes_.size(); ++k) {
+    for (std::size_t k = 0; k < n; ++k) {
+      if (k + 2 * kAhead < n) store_->prefetch_slot(hashes_[k + 2 * kAhead]);
+      if (k + kAhead < n) store_->prefetch_candidate(hashes_[k + kAhead]);
       const std::uint64_t* next = batch_.data() + k * words;
       if (store_->size() >= cap) {
         if (store_->find(next) < 0) {

@@ -1,13 +1,18 @@
-// Growing the state store's hash table (the states themselves never move).
+// Growing the state store's hash table (the states themselves never move), and its memory.
 #include "engine/spn/pt_state_store.h"
+
+#include <sys/mman.h>
 
 #include <algorithm>
 #include <array>
 #include <bit>
+#include <new>
 
 namespace flotilla::spn {
 
 namespace {
+
+constexpr std::size_t kHugePage = std::size_t{2} << 20;
 
 // Slot bits above a state number for a table of `slots` (a power of two) slots.
 std::uint32_t tag_mask_for(std::size_t slots) {
@@ -17,19 +22,47 @@ std::uint32_t tag_mask_for(std::size_t slots) {
 
 }  // namespace
 
+PtZeroedMemory::PtZeroedMemory(std::size_t bytes) : bytes_(bytes) {
+  void* p = mmap(nullptr, bytes_, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+  if (p == MAP_FAILED) throw std::bad_alloc();
+  data_ = static_cast<unsigned char*>(p);
+  // Only advice: without transparent huge pages the memory works the same, only slower.
+  if (bytes_ >= kHugePage) (void)madvise(p, bytes_, MADV_HUGEPAGE);
+}
+
+PtZeroedMemory::~PtZeroedMemory() {
+  if (data_ != nullptr) munmap(data_, bytes_);
+}
+
 PtStateStore::PtStateStore(int state_bytes, int words)
-    : bytes_(static_cast<std::size_t>(state_bytes)), words_(words) {
-  table_.assign(1 << 12, 0);
-  mask_ = table_.size() - 1;
-  tag_mask_ = tag_mask_for(table_.size());
+    : bytes_(static_cast<std::size_t>(state_bytes)),
+      words_(words),
+      tail_mask_(bytes_ % 8 == 0 ? ~std::uint64_t{0} : (std::uint64_t{1} << (bytes_ % 8 * 8)) - 1) {
+  constexpr std::size_t kSlots = 1 << 12;
+  table_memory_ = PtZeroedMemory(kSlots * sizeof(std::uint32_t));
+  table_ = reinterpret_cast<std::uint32_t*>(table_memory_.data());
+  mask_ = kSlots - 1;
+  tag_mask_ = tag_mask_for(kSlots);
+}
+
+std::uint64_t PtStateStore::bytes() const {
+  // Chunks are written in order: the full ones, then the used part of the last in whole pages
+  // (huge ones where they are used).
+  const std::uint64_t full = size_ / kChunkStates;
+  const std::uint64_t used = (size_ % kChunkStates) * bytes_;
+  const std::uint64_t page = used >= kHugePage ? kHugePage : 4096;
+  return full * (kChunkStates * bytes_ + kPadBytes) + (used + page - 1) / page * page +
+         capacity() * sizeof(std::uint32_t);
 }
 
 // Every state is hashed again (read in number order, so the chunks stream), in batches whose new
 // slots are prefetched before they are written.
 void PtStateStore::grow() {
-  std::vector<std::uint32_t> bigger(table_.size() * 2, 0);
-  const std::size_t mask = bigger.size() - 1;
-  tag_mask_ = tag_mask_for(bigger.size());
+  const std::size_t slots = capacity() * 2;
+  PtZeroedMemory memory(slots * sizeof(std::uint32_t));
+  auto* bigger = reinterpret_cast<std::uint32_t*>(memory.data());
+  const std::size_t mask = slots - 1;
+  tag_mask_ = tag_mask_for(slots);
   std::vector<std::uint64_t> w(static_cast<std::size_t>(words_), 0);
   constexpr std::uint64_t kBatch = 32;
   std::array<std::uint64_t, kBatch> hashes{};
@@ -46,7 +79,8 @@ void PtStateStore::grow() {
       bigger[slot] = tag_of(hashes[k]) | static_cast<std::uint32_t>(first + k + 1);
     }
   }
-  table_ = std::move(bigger);
+  table_memory_ = std::move(memory);
+  table_ = bigger;
   mask_ = mask;
 }
 

@@ -4,12 +4,14 @@
 // in its low c bits and 32 - c bits of the marking's hash above them: most probes that would
 // compare against another marking (a cache miss into the chunks) are settled by those bits.
 // States keep the number they were inserted with, so the store is also the breadth-first queue.
+// Big tables and chunks are anonymous mappings advised as transparent huge pages: a look-up is two
+// random accesses into up to gigabytes, and with 4 KiB pages each of them also missed the TLB.
 #pragma once
 
 #include <bit>
+#include <cstddef>
 #include <cstdint>
 #include <cstring>
-#include <memory>
 #include <utility>
 #include <vector>
 
@@ -17,6 +19,31 @@ namespace flotilla::spn {
 
 static_assert(std::endian::native == std::endian::little,
               "packed markings are stored as the low-order bytes of their words");
+
+// Zero-filled memory from an anonymous mapping (huge pages advised from 2 MiB up); pages cost
+// memory once touched. Throws std::bad_alloc when the mapping fails.
+class PtZeroedMemory {
+ public:
+  PtZeroedMemory() = default;
+  explicit PtZeroedMemory(std::size_t bytes);
+  ~PtZeroedMemory();
+  PtZeroedMemory(PtZeroedMemory&& other) noexcept
+      : data_(std::exchange(other.data_, nullptr)), bytes_(std::exchange(other.bytes_, 0)) {}
+  PtZeroedMemory& operator=(PtZeroedMemory&& other) noexcept {
+    std::swap(data_, other.data_);
+    std::swap(bytes_, other.bytes_);
+    return *this;
+  }
+  PtZeroedMemory(const PtZeroedMemory&) = delete;
+  PtZeroedMemory& operator=(const PtZeroedMemory&) = delete;
+
+  unsigned char* data() const { return data_; }
+  std::size_t bytes() const { return bytes_; }
+
+ private:
+  unsigned char* data_ = nullptr;
+  std::size_t bytes_ = 0;
+};
 
 class PtStateStore {
  public:
@@ -49,14 +76,14 @@ class PtStateStore {
     for (;;) {
       const std::uint32_t s = table_[slot];
       if (s == 0) break;
-      if ((s & tag_mask_) == tag && std::memcmp(at((s & ~tag_mask_) - 1), w, bytes_) == 0) {
+      if ((s & tag_mask_) == tag && equal(at((s & ~tag_mask_) - 1), w)) {
         return {(s & ~tag_mask_) - 1, false};
       }
       slot = (slot + 1) & mask_;
     }
     const auto index = static_cast<std::uint32_t>(size_);
     if ((size_ & (kChunkStates - 1)) == 0) {
-      chunks_.push_back(std::make_unique_for_overwrite<unsigned char[]>(kChunkStates * bytes_));
+      chunks_.emplace_back(kChunkStates * bytes_ + kPadBytes);
     }
     std::memcpy(at(index), w, bytes_);
     table_[slot] = tag | (index + 1);
@@ -82,7 +109,7 @@ class PtStateStore {
     for (;;) {
       const std::uint32_t s = table_[slot];
       if (s == 0) return -1;
-      if ((s & tag_mask_) == tag && std::memcmp(at((s & ~tag_mask_) - 1), w, bytes_) == 0) {
+      if ((s & tag_mask_) == tag && equal(at((s & ~tag_mask_) - 1), w)) {
         return (s & ~tag_mask_) - 1;
       }
       slot = (slot + 1) & mask_;
@@ -98,20 +125,35 @@ class PtStateStore {
   std::uint64_t size() const { return size_; }
   int state_bytes() const { return static_cast<int>(bytes_); }
   int words() const { return words_; }
-  // Memory held: the chunks and the table, as allocated.
-  std::uint64_t bytes() const {
-    return chunks_.size() * kChunkStates * bytes_ + capacity() * sizeof(std::uint32_t);
-  }
+  // Memory held: the table, and the chunks' pages the states occupy (a chunk's mapping costs
+  // memory only where it is written).
+  std::uint64_t bytes() const;
 
  private:
-  static constexpr std::size_t kChunkStates = 1 << 16;
+  static constexpr int kChunkShift = 22;  // 4 Mi states a chunk: whole huge pages
+  static constexpr std::size_t kChunkStates = std::size_t{1} << kChunkShift;
+  static constexpr std::size_t kPadBytes = 8;  // a word may be read past a chunk's last state
 
   std::size_t capacity() const { return mask_ + 1; }
   const unsigned char* at(std::uint64_t index) const {
-    return chunks_[index >> 16].get() + (index & (kChunkStates - 1)) * bytes_;
+    return chunks_[index >> kChunkShift].data() + (index & (kChunkStates - 1)) * bytes_;
   }
   unsigned char* at(std::uint64_t index) {
-    return chunks_[index >> 16].get() + (index & (kChunkStates - 1)) * bytes_;
+    return chunks_[index >> kChunkShift].data() + (index & (kChunkStates - 1)) * bytes_;
+  }
+  // A stored marking against w, a word at a time (the bytes past the marking are masked off; w's
+  // are zero), without a call to memcmp.
+  bool equal(const unsigned char* stored, const std::uint64_t* w) const {
+    std::size_t i = 0;
+    for (; i + 8 <= bytes_; i += 8) {
+      std::uint64_t v;
+      std::memcpy(&v, stored + i, 8);
+      if (v != w[i / 8]) return false;
+    }
+    if (i == bytes_) return true;
+    std::uint64_t v;
+    std::memcpy(&v, stored + i, 8);
+    return (v & tail_mask_) == w[i / 8];
   }
   void grow();
   // The hash bits a slot keeps (the top 32 - c bits of the hash's upper half).
@@ -121,8 +163,10 @@ class PtStateStore {
 
   std::size_t bytes_;
   int words_;
-  std::vector<std::unique_ptr<unsigned char[]>> chunks_;
-  std::vector<std::uint32_t> table_;  // state number + 1; 0 = empty
+  std::uint64_t tail_mask_;  // the bytes of a marking's last, partly used word
+  std::vector<PtZeroedMemory> chunks_;
+  PtZeroedMemory table_memory_;
+  std::uint32_t* table_ = nullptr;  // state number + 1 (and tag bits); 0 = empty
   std::size_t mask_ = 0;
   std::uint32_t tag_mask_ = 0;  // the slot bits above the state number
   std::uint64_t size_ = 0;
