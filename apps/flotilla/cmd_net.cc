@@ -28,6 +28,7 @@ struct AnalyseOptions {
   std::uint64_t max_states = 100'000'000;
   bool json = false;
   bool stubborn = false;
+  bool hash_compaction = false;
   bool progress = false;
   bool no_liveness = false;
 };
@@ -94,7 +95,13 @@ void print_text(const spn::PtNet& net, const AnalyseOptions& o, const spn::PtAna
               << "; counts are of the part explored, UNKNOWN is no answer\n";
   }
   if (a.reduced) std::cout << "stubborn-set reduction: the reduced graph's states and edges\n";
-  const std::string at_least = a.complete ? "" : ">= ";
+  if (a.hash_compaction) {
+    std::cout << "HASH COMPACTION: states with equal 64-bit hashes count as one (P(a state was "
+                 "missed) <= "
+              << std::setprecision(2) << std::scientific << a.omission_bound << std::defaultfloat
+              << "); counts are lower bounds, UNKNOWN is no answer\n";
+  }
+  const std::string at_least = a.complete && !a.hash_compaction ? "" : ">= ";
   std::cout << "STATES " << at_least << a.states << "\n"
             << "RG_EDGES " << at_least << a.edges << "\n";
   if (!a.reduced) {
@@ -131,8 +138,12 @@ void print_json(const spn::PtNet& net, const AnalyseOptions& o, const spn::PtAna
   const std::string why = why_incomplete(a, o.max_states);
   j["incomplete_reason"] = why.empty() ? nlohmann::ordered_json() : nlohmann::ordered_json(why);
   j["reduced"] = a.reduced;
+  j["hash_compaction"] = a.hash_compaction
+                             ? nlohmann::ordered_json({{"omission_bound", a.omission_bound}})
+                             : nlohmann::ordered_json();
   auto count = [&](auto v) {
-    return a.complete ? nlohmann::ordered_json(v) : nlohmann::ordered_json("UNKNOWN");
+    return a.complete && !a.hash_compaction ? nlohmann::ordered_json(v)
+                                            : nlohmann::ordered_json("UNKNOWN");
   };
   j["STATES"] = count(a.states);
   j["RG_EDGES"] = count(a.edges);
@@ -178,6 +189,7 @@ int analyse(const AnalyseOptions& o) {
   spn::PtSearchOptions search;
   search.max_states = o.max_states;
   search.stubborn = o.stubborn;
+  search.hash_compaction = o.hash_compaction;
   search.liveness = !o.no_liveness;
   search.stop = &stop;
   search.progress = [&line](const spn::PtProgress& p) { line.update(p); };
@@ -225,6 +237,9 @@ CommandRegistration reg(35, [](CLI::App& app) {
   an->add_flag("--json", o->json, "print the results as JSON");
   an->add_flag("--stubborn", o->stubborn,
                "deadlock-preserving stubborn-set reduction: only ReachabilityDeadlock");
+  an->add_flag("--hash-compaction", o->hash_compaction,
+               "keep 64-bit hashes, not markings: faster, but states may be missed (probability "
+               "printed; only what the states found prove is answered)");
   an->add_flag("--progress", o->progress,
                "a progress line on stderr even when it is not a terminal");
   an->add_flag("--no-liveness", o->no_liveness,

@@ -1,6 +1,7 @@
 // State-space search throughput of P/T nets: the shipped Model Checking Contest nets with more than
-// 50 000 markings and the generated dining philosophers (n = 10 to 16, 3^n markings), each full
-// (with the liveness pass off: the search alone) and with stubborn sets. Counters: states/s,
+// 50 000 markings and the generated dining philosophers (n = 10 to 17, 3^n markings: 17 is 129 M,
+// about 2.6 GiB), each full (with the liveness pass off: the search alone), with stubborn sets and
+// with hash compaction. Counters: states/s,
 // edges/s, bytes/state (the store's memory over the states stored). One iteration per case for the
 // big ones. Run: build/release/bin/ptnet_bench --benchmark_filter=philosophers/12
 #include <benchmark/benchmark.h>
@@ -8,18 +9,24 @@
 #include <cstdlib>
 #include <filesystem>
 #include <memory>
+#include <utility>
 
 #include "engine/core/file_io.h"
 #include "engine/spn/pt_generators.h"
 #include "engine/spn/pt_net.h"
+#include "engine/spn/pt_state_store.h"
 
 namespace flotilla::spn {
 namespace {
 
-void search(benchmark::State& state, const std::shared_ptr<const PtNet>& net, bool stubborn) {
+enum class Mode { kFull, kStubborn, kHashCompaction };
+
+void search(benchmark::State& state, const std::shared_ptr<const PtNet>& net, Mode mode) {
   PtSearchOptions o;
-  o.stubborn = stubborn;
+  o.stubborn = mode == Mode::kStubborn;
+  o.hash_compaction = mode == Mode::kHashCompaction;
   o.liveness = false;
+  o.max_states = PtStateStore::kMaxStates;
   PtAnalysis a;
   for (auto _ : state) {
     (void)_;
@@ -39,10 +46,11 @@ void search(benchmark::State& state, const std::shared_ptr<const PtNet>& net, bo
 }
 
 void add(const std::string& name, const std::shared_ptr<const PtNet>& net, int iterations) {
-  for (bool stubborn : {false, true}) {
+  for (auto [mode, suffix] :
+       {std::pair{Mode::kFull, "/full"}, std::pair{Mode::kStubborn, "/stubborn"},
+        std::pair{Mode::kHashCompaction, "/hashcompact"}}) {
     auto* b = benchmark::RegisterBenchmark(
-        (name + (stubborn ? "/stubborn" : "/full")).c_str(),
-        [net, stubborn](benchmark::State& s) { search(s, net, stubborn); });
+        (name + suffix).c_str(), [net, mode](benchmark::State& s) { search(s, net, mode); });
     b->Unit(benchmark::kMillisecond)->UseRealTime();
     if (iterations > 0) b->Iterations(iterations);
   }
@@ -59,7 +67,7 @@ const bool registered = [] {
     auto net = import_pnml(*text, model, sink);
     if (net) add(model, std::make_shared<const PtNet>(std::move(*net)), 0);
   }
-  for (int n = 10; n <= 16; ++n) {
+  for (int n = 10; n <= 17; ++n) {
     add("philosophers/" + std::to_string(n), std::make_shared<const PtNet>(dining_philosophers(n)),
         n >= 12 ? 1 : 0);
   }

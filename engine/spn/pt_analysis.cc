@@ -5,6 +5,7 @@
 #include <bit>
 #include <limits>
 #include <memory>
+#include <type_traits>
 
 #include "engine/spn/pt_compiled_net.h"
 #include "engine/spn/pt_liveness.h"
@@ -19,6 +20,8 @@ namespace {
 constexpr int kMaxPlaceBits = 31;           // token counts are ints
 constexpr std::uint64_t kBatchStates = 64;  // states expanded before their successors are looked up
 
+// Store: PtStateStore (exact) or PtHashCompactedStore (hash compaction).
+template <class Store>
 class Explorer {
  public:
   Explorer(const PtNet& net, const PtSearchOptions& options)
@@ -26,7 +29,7 @@ class Explorer {
     std::vector<int> bits;
     for (int v : net_.initial) bits.push_back(PtMarkingLayout::bits_for(v));
     layout_ = std::make_unique<PtMarkingLayout>(bits);
-    store_ = std::make_unique<PtStateStore>(layout_->bytes(), layout_->words());
+    store_ = std::make_unique<Store>(layout_->bytes(), layout_->words());
     const auto np = static_cast<std::size_t>(net_.places);
     m_.assign(np, 0);
     unsatisfied_.assign(static_cast<std::size_t>(net_.transitions), 0);
@@ -38,12 +41,14 @@ class Explorer {
   PtAnalysis run() {
     PtAnalysis r;
     r.reduced = options_.stubborn;
+    r.hash_compaction = kCompacted;
     for (int v : net_.initial) max_in_place_ = std::max(max_in_place_, v);
     std::vector<std::uint64_t> init(static_cast<std::size_t>(layout_->words()));
     layout_->pack(net_.initial.data(), init.data());
     store_->insert(init.data());
-    const std::uint64_t cap = std::min(options_.max_states, PtStateStore::kMaxStates);
+    const std::uint64_t cap = std::min(options_.max_states, Store::kMaxStates);
     reset_incremental();
+    pack_deltas();
     bool complete = true;
     std::uint64_t s = 0;
     std::uint64_t next_progress = 0;
@@ -80,25 +85,46 @@ class Explorer {
     r.state_bytes = layout_->bytes();
     r.store_bytes = store_->bytes();
     r.repacks = repacks_;
+    if constexpr (kCompacted) r.omission_bound = store_->omission_bound();
     if (net_.transitions > 0 && (r.deadlock || !r.quasi_live)) {
       r.live = false;  // a deadlock is a bottom SCC enabling nothing; a dead transition is dead
-      r.live_known = !r.reduced && (r.deadlock || r.complete);
-    } else if (r.complete && !r.reduced && options_.liveness) {
-      const auto live =
-          live_by_bottom_sccs(net_, *layout_, *store_, options_.stop, &r.liveness_bytes);
-      r.live_known = live.has_value();
-      r.live = live.value_or(false);
-      r.interrupted = r.interrupted || !live;
+      // (a dead transition needs the whole state space, which hash compaction may have missed)
+      r.live_known = !r.reduced && (r.deadlock || (r.complete && !kCompacted));
+    } else if (r.complete && !r.reduced && options_.liveness && !kCompacted) {
+      if constexpr (!kCompacted) {
+        const auto live =
+            live_by_bottom_sccs(net_, *layout_, *store_, options_.stop, &r.liveness_bytes);
+        r.live_known = live.has_value();
+        r.live = live.value_or(false);
+        r.interrupted = r.interrupted || !live;
+      }
     }
     return r;
   }
 
  private:
   enum class Expansion { kDone, kHitMaxStates, kRepacked, kTooManyTokens };
+  static constexpr bool kCompacted = std::is_same_v<Store, PtHashCompactedStore>;
 
   std::size_t bit_words() const { return (static_cast<std::size_t>(net_.transitions) + 63) / 64; }
   static bool test(const std::vector<std::uint64_t>& b, int i) {
     return ((b[static_cast<std::size_t>(i) >> 6] >> (i & 63)) & 1) != 0;
+  }
+
+  // A transition's effect on the packed words: no field of a firing's result leaves its range
+  // (consumption cannot go below zero, production is checked against the field first), so no
+  // carry or borrow crosses a field and the successor is each word plus a constant (wrapping).
+  void pack_deltas() {
+    const auto words = static_cast<std::size_t>(layout_->words());
+    packed_delta_.assign(static_cast<std::size_t>(net_.transitions) * words, 0);
+    growing_.assign(static_cast<std::size_t>(net_.transitions), {});
+    for (std::size_t t = 0; t < growing_.size(); ++t) {
+      for (auto [p, d] : net_.delta[t]) {
+        const PtMarkingLayout::Field& f = layout_->field(p);
+        packed_delta_[t * words + f.word] += static_cast<std::uint64_t>(std::int64_t{d}) << f.shift;
+        if (d > 0) growing_[t].emplace_back(p, d);
+      }
+    }
   }
 
   // Back to the all-zero marking, from which the next expanded marking is a diff like any other.
@@ -159,7 +185,6 @@ class Explorer {
   // would insert them (the same state numbers).
   Expansion expand(std::uint64_t first, std::uint64_t last, std::uint64_t cap) {
     const auto words = static_cast<std::size_t>(layout_->words());
-    batch_.clear();
     hashes_.clear();
     for (std::uint64_t s = first; s < last; ++s) {
       store_->load(s, current_.data());
@@ -179,17 +204,19 @@ class Explorer {
                                          ? stubborn_.choose(m_.data(), transitions_)
                                          : transitions_;
       for (int t : fire) {
-        const std::size_t at = batch_.size();
-        batch_.insert(batch_.end(), previous_.begin(), previous_.end());
-        std::uint64_t* next = batch_.data() + at;
-        for (auto [p, d] : net_.delta[static_cast<std::size_t>(t)]) {
+        const auto ti = static_cast<std::size_t>(t);
+        for (auto [p, d] : growing_[ti]) {
           const std::int64_t v = std::int64_t{m_[static_cast<std::size_t>(p)]} + d;
           if (static_cast<std::uint64_t>(v) > layout_->max_value(p)) {
             return widen(p, v) ? Expansion::kRepacked : Expansion::kTooManyTokens;
           }
-          layout_->set(next, p, static_cast<int>(v));
         }
-        hashes_.push_back(PtStateStore::hash(next, layout_->words()));
+        const std::size_t at = hashes_.size() * words;
+        if (batch_.size() < at + words) batch_.resize(2 * (at + words));
+        std::uint64_t* next = batch_.data() + at;
+        const std::uint64_t* add = packed_delta_.data() + ti * words;
+        for (std::size_t i = 0; i < words; ++i) next[i] = previous_[i] + add[i];
+        hashes_.push_back(Store::hash(next, layout_->words()));
       }
     }
     // A software pipeline: the slot of successor k + 2d is fetched and the marking named by the
@@ -205,7 +232,7 @@ class Explorer {
       if (k + kAhead < n) store_->prefetch_candidate(hashes_[k + kAhead]);
       const std::uint64_t* next = batch_.data() + k * words;
       if (store_->size() >= cap) {
-        if (store_->find(next) < 0) {
+        if (!store_->contains(next)) {
           hit_max = true;
           continue;
         }
@@ -225,7 +252,7 @@ class Explorer {
     const auto pi = static_cast<std::size_t>(p);
     bits[pi] = std::min(kMaxPlaceBits, PtMarkingLayout::bits_for(static_cast<int>(v)) + 1);
     auto layout = std::make_unique<PtMarkingLayout>(bits);
-    auto store = std::make_unique<PtStateStore>(layout->bytes(), layout->words());
+    auto store = std::make_unique<Store>(layout->bytes(), layout->words());
     std::vector<std::uint64_t> old_words(static_cast<std::size_t>(layout_->words()));
     std::vector<std::uint64_t> new_words(static_cast<std::size_t>(layout->words()));
     std::vector<int> marking(m_.size());
@@ -239,6 +266,7 @@ class Explorer {
     store_ = std::move(store);
     ++repacks_;
     reset_incremental();  // the statistics stay; enabling restarts from the zero marking
+    pack_deltas();
     return true;
   }
 
@@ -246,8 +274,10 @@ class Explorer {
   PtSearchOptions options_;
   PtStubbornSets stubborn_;
   std::unique_ptr<PtMarkingLayout> layout_;
-  std::unique_ptr<PtStateStore> store_;
+  std::unique_ptr<Store> store_;
   std::vector<std::uint64_t> previous_, current_, batch_, hashes_;
+  std::vector<std::uint64_t> packed_delta_;   // per transition, words() constants
+  std::vector<PtCompiledNet::Arcs> growing_;  // per transition: (place, delta > 0)
   std::vector<int> m_, unsatisfied_, transitions_;
   std::vector<std::uint64_t> enabled_, fired_;
   std::vector<char> stable_;
@@ -262,7 +292,8 @@ class Explorer {
 }  // namespace
 
 PtAnalysis analyse(const PtNet& net, const PtSearchOptions& options) {
-  return Explorer(net, options).run();
+  if (options.hash_compaction) return Explorer<PtHashCompactedStore>(net, options).run();
+  return Explorer<PtStateStore>(net, options).run();
 }
 
 PtAnalysis analyse(const PtNet& net, std::uint64_t max_states) {
@@ -276,17 +307,19 @@ PtContestAnswers contest_answers(const PtAnalysis& a) {
   PtContestAnswers c;
   if (a.reduced) {
     // Only the deadlock verdict survives the reduction.
-    c.deadlock =
-        a.deadlock ? PtVerdict::kTrue : (a.complete ? PtVerdict::kFalse : PtVerdict::kUnknown);
+    c.deadlock = a.deadlock
+                     ? PtVerdict::kTrue
+                     : (a.complete && !a.hash_compaction ? PtVerdict::kFalse : PtVerdict::kUnknown);
     return c;
   }
-  if (a.complete) {
+  if (a.complete && !a.hash_compaction) {
     c.deadlock = known(a.deadlock);
     c.one_safe = known(a.one_safe);
     c.quasi_liveness = known(a.quasi_live);
     c.stable_marking = known(a.stable_marking);
   } else {
-    // Only what a part of the state space can prove: a witness that was found.
+    // Only what a part of the state space can prove: a witness that was found (every marking
+    // stored was reached, with hash compaction too, which may only have missed some).
     if (a.deadlock) c.deadlock = PtVerdict::kTrue;
     if (!a.one_safe) c.one_safe = PtVerdict::kFalse;
     if (a.quasi_live) c.quasi_liveness = PtVerdict::kTrue;

@@ -50,6 +50,11 @@ struct PtSearchOptions {
   // Deadlock-preserving stubborn sets: only the reduced graph's states and edges and the deadlock
   // verdict mean anything.
   bool stubborn = false;
+  // Hash compaction (pt_state_store.h): the table keeps 64-bit hashes instead of markings, so a
+  // look-up is one cache miss instead of two, but two markings with one hash count as one. The
+  // answers are what the states found prove (as for an incomplete search), never a FALSE that
+  // needs every state; no Liveness pass.
+  bool hash_compaction = false;
   // Decide Liveness by a second pass over the stored states (Tarjan's SCCs) when a deadlock or a
   // dead transition has not already decided it.
   bool liveness = true;
@@ -58,12 +63,14 @@ struct PtSearchOptions {
 };
 
 struct PtAnalysis {
-  bool complete = false;        // every reachable marking was stored and expanded
-  bool interrupted = false;     // the stop flag ended the search (or the liveness pass)
-  bool reduced = false;         // a stubborn-set search (states and edges of the reduced graph)
-  std::uint64_t states = 0;     // reachable markings (stored ones when not complete)
-  std::uint64_t edges = 0;      // (m, t, m') edges of the reachability graph
-  int max_tokens_in_place = 0;  // max m(p)
+  bool complete = false;         // every reachable marking was stored and expanded
+  bool interrupted = false;      // the stop flag ended the search (or the liveness pass)
+  bool reduced = false;          // a stubborn-set search (states and edges of the reduced graph)
+  bool hash_compaction = false;  // states and edges are lower bounds (see PtSearchOptions)
+  double omission_bound = 0;     // hash compaction: P(some state was missed) <= this
+  std::uint64_t states = 0;      // reachable markings (stored ones when not complete)
+  std::uint64_t edges = 0;       // (m, t, m') edges of the reachability graph
+  int max_tokens_in_place = 0;   // max m(p)
   std::int64_t max_tokens_per_marking = 0;  // max sum of m(p)
   bool deadlock = false;                    // some reachable marking enables nothing
   bool quasi_live = false;                  // every transition fires somewhere

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <array>
 #include <bit>
+#include <cmath>
 #include <new>
 
 namespace flotilla::spn {
@@ -34,10 +35,7 @@ PtZeroedMemory::~PtZeroedMemory() {
   if (data_ != nullptr) munmap(data_, bytes_);
 }
 
-PtStateStore::PtStateStore(int state_bytes, int words)
-    : bytes_(static_cast<std::size_t>(state_bytes)),
-      words_(words),
-      tail_mask_(bytes_ % 8 == 0 ? ~std::uint64_t{0} : (std::uint64_t{1} << (bytes_ % 8 * 8)) - 1) {
+PtStateStore::PtStateStore(int state_bytes, int words) : words_(words), chunks_(state_bytes) {
   constexpr std::size_t kSlots = 1 << 12;
   table_memory_ = PtZeroedMemory(kSlots * sizeof(std::uint32_t));
   table_ = reinterpret_cast<std::uint32_t*>(table_memory_.data());
@@ -45,14 +43,11 @@ PtStateStore::PtStateStore(int state_bytes, int words)
   tag_mask_ = tag_mask_for(kSlots);
 }
 
-std::uint64_t PtStateStore::bytes() const {
-  // Chunks are written in order: the full ones, then the used part of the last in whole pages
-  // (huge ones where they are used).
-  const std::uint64_t full = size_ / kChunkStates;
-  const std::uint64_t used = (size_ % kChunkStates) * bytes_;
+std::uint64_t PtMarkingChunks::bytes(std::uint64_t states) const {
+  const std::uint64_t full = states / kChunkStates;
+  const std::uint64_t used = (states % kChunkStates) * bytes_;
   const std::uint64_t page = used >= kHugePage ? kHugePage : 4096;
-  return full * (kChunkStates * bytes_ + kPadBytes) + (used + page - 1) / page * page +
-         capacity() * sizeof(std::uint32_t);
+  return full * (kChunkStates * bytes_ + kPadBytes) + (used + page - 1) / page * page;
 }
 
 // Every state is hashed again (read in number order, so the chunks stream), in batches whose new
@@ -78,6 +73,37 @@ void PtStateStore::grow() {
       while (bigger[slot] != 0) slot = (slot + 1) & mask;
       bigger[slot] = tag_of(hashes[k]) | static_cast<std::uint32_t>(first + k + 1);
     }
+  }
+  table_memory_ = std::move(memory);
+  table_ = bigger;
+  mask_ = mask;
+}
+
+PtHashCompactedStore::PtHashCompactedStore(int state_bytes, int words)
+    : words_(words), chunks_(state_bytes) {
+  constexpr std::size_t kSlots = 1 << 12;
+  table_memory_ = PtZeroedMemory(kSlots * sizeof(std::uint64_t));
+  table_ = reinterpret_cast<std::uint64_t*>(table_memory_.data());
+  mask_ = kSlots - 1;
+}
+
+double PtHashCompactedStore::omission_bound() const {
+  const auto n = static_cast<double>(size_);
+  return std::min(1.0, n * (n - 1) / std::ldexp(1.0, 64));
+}
+
+// The keys are the hashes: growing reads the old table only (in order), never a marking.
+void PtHashCompactedStore::grow() {
+  const std::size_t slots = capacity() * 2;
+  PtZeroedMemory memory(slots * sizeof(std::uint64_t));
+  auto* bigger = reinterpret_cast<std::uint64_t*>(memory.data());
+  const std::size_t mask = slots - 1;
+  for (std::size_t i = 0; i < capacity(); ++i) {
+    const std::uint64_t key = table_[i];
+    if (key == 0) continue;
+    std::size_t slot = static_cast<std::size_t>(key >> 1) & mask;
+    while (bigger[slot] != 0) slot = (slot + 1) & mask;
+    bigger[slot] = key;
   }
   table_memory_ = std::move(memory);
   table_ = bigger;
