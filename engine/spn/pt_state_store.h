@@ -53,18 +53,22 @@ class PtMarkingChunks {
         tail_mask_(bytes_ % 8 == 0 ? ~std::uint64_t{0}
                                    : (std::uint64_t{1} << (bytes_ % 8 * 8)) - 1) {}
 
-  // Stores marking `index`, the next one (index == the number stored so far).
-  void append(std::uint64_t index, const std::uint64_t* w) {
+  // Stores marking `index`, the next one (index == the number stored so far), from `words` words:
+  // whole words are written, the bytes past the marking land where the next one will be written
+  // (or in the padding).
+  void append(std::uint64_t index, const std::uint64_t* w, int words) {
     if ((index & (kChunkStates - 1)) == 0) chunks_.emplace_back(kChunkStates * bytes_ + kPadBytes);
-    std::memcpy(write_at(index), w, bytes_);
+    unsigned char* stored = write_at(index);
+    for (int i = 0; i < words; ++i) std::memcpy(stored + 8 * i, &w[i], 8);
   }
   const unsigned char* at(std::uint64_t index) const {
     return chunks_[index >> kChunkShift].data() + (index & (kChunkStates - 1)) * bytes_;
   }
   // Copies marking `index` into `w` (`words` words, zero-padded).
   void load(std::uint64_t index, std::uint64_t* w, int words) const {
-    w[words - 1] = 0;
-    std::memcpy(w, at(index), bytes_);
+    const unsigned char* stored = at(index);
+    for (int i = 0; i < words; ++i) std::memcpy(&w[i], stored + 8 * i, 8);  // within the padding
+    w[words - 1] &= tail_mask_;
   }
   // A stored marking against w, a word at a time (the bytes past the marking are masked off; w's
   // are zero), without a call to memcmp.
@@ -91,7 +95,8 @@ class PtMarkingChunks {
   }
   static constexpr int kChunkShift = 22;  // 4 Mi states a chunk: whole huge pages
   static constexpr std::size_t kChunkStates = std::size_t{1} << kChunkShift;
-  static constexpr std::size_t kPadBytes = 8;  // a word may be read past a chunk's last state
+  static constexpr std::size_t kPadBytes = 8;  // words are read and written past a chunk's last
+                                               // state (words * 8 - bytes < 8)
 
   std::size_t bytes_;
   std::uint64_t tail_mask_;  // the bytes of a marking's last, partly used word
@@ -138,7 +143,7 @@ class PtStateStore {
       slot = (slot + 1) & mask_;
     }
     const auto index = static_cast<std::uint32_t>(size_);
-    chunks_.append(index, w);
+    chunks_.append(index, w, words_);
     table_[slot] = tag | (index + 1);
     ++size_;
     return {index, true};
@@ -221,7 +226,7 @@ class PtHashCompactedStore {
       if (s == key) return false;
       slot = (slot + 1) & mask_;
     }
-    chunks_.append(size_, w);
+    chunks_.append(size_, w, words_);
     table_[slot] = key;
     ++size_;
     return true;
