@@ -118,6 +118,26 @@ TEST_F(CliNet, StubbornSearchAnswersOnlyDeadlock) {
   EXPECT_LT(j.at("STATES").get<int>(), 729);
 }
 
+TEST_F(CliNet, HashCompactionIsLabelledAndAnswersOnlyWitnesses) {
+  const std::string net = dir_.file("p6.pnml");
+  ASSERT_EQ(run("net philosophers 6 -o '" + net + "'").code, 0);
+  const auto text = run("net analyse --hash-compaction '" + net + "'");
+  ASSERT_EQ(text.code, 0) << text.err;
+  EXPECT_NE(text.out.find("HASH COMPACTION: states with equal 64-bit hashes count as one"),
+            std::string::npos)
+      << text.out;
+  EXPECT_NE(text.out.find("\nSTATES >= 729\n"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("\nReachabilityDeadlock TRUE\n"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("\nOneSafe UNKNOWN\n"), std::string::npos) << text.out;
+  const auto json = run("net analyse --hash-compaction --json '" + net + "'");
+  ASSERT_EQ(json.code, 0) << json.err;
+  const auto j = nlohmann::json::parse(json.out);
+  EXPECT_GT(j.at("hash_compaction").at("omission_bound").get<double>(), 0.0);
+  EXPECT_EQ(j.at("STATES"), "UNKNOWN");
+  EXPECT_EQ(j.at("explored").at("states"), 729);
+  EXPECT_EQ(j.at("Liveness"), "FALSE");  // the deadlock found decides it
+}
+
 TEST_F(CliNet, UnreadablePnmlIsALocatedError) {
   const std::string coloured = dir_.write(
       "c.pnml",

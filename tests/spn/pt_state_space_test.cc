@@ -1,9 +1,11 @@
 // The packed state-space engine of P/T nets: packing, the state store, growing place widths,
 // incomplete and interrupted searches, Liveness by bottom SCCs, the dining-philosophers generator
-// and the PNML writer, and stubborn sets giving the full search's deadlock verdict.
+// and the PNML writer, stubborn sets giving the full search's deadlock verdict, and hash
+// compaction finding the exact search's states and answering only what they prove.
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cstdlib>
 #include <filesystem>
 #include <map>
@@ -71,6 +73,49 @@ TEST(PtStateStore, InsertsFindsAndKeepsNumbersAcrossGrowth) {
   EXPECT_EQ(store.find(&absent), -1);
   EXPECT_EQ(store.size(), 100'000u);
   EXPECT_LT(store.bytes(), 100'000u * 24);
+}
+
+TEST(PtStateStore, MarkingsOfSeveralWordsKeepTheirBytes) {
+  // 10 bytes in 2 words: states are written and read a word at a time, overhanging the next one.
+  PtStateStore store(10, 2);
+  auto marking = [](std::uint64_t i) {
+    return std::array<std::uint64_t, 2>{i * 0x9E3779B97F4A7C15ULL, (i * 7919) & 0xFFFF};
+  };
+  for (std::uint64_t i = 0; i < 50'000; ++i) {
+    const auto w = marking(i);
+    ASSERT_EQ(store.insert(w.data()), std::make_pair(static_cast<std::uint32_t>(i), true));
+  }
+  for (std::uint64_t i = 0; i < 50'000; i += 7) {
+    const auto w = marking(i);
+    std::array<std::uint64_t, 2> back{~0ULL, ~0ULL};
+    store.load(i, back.data());
+    ASSERT_EQ(back, w) << i;
+    EXPECT_EQ(store.find(w.data()), static_cast<std::int64_t>(i));
+  }
+  auto other = marking(3);
+  other[1] ^= 0x100;  // differs in the last stored byte only
+  EXPECT_EQ(store.find(other.data()), -1);
+}
+
+TEST(PtHashCompactedStore, KeepsHashesOnlyAndStillTheMarkingsInOrder) {
+  PtHashCompactedStore store(3, 1);
+  for (std::uint64_t i = 0; i < 100'000; ++i) {
+    const std::uint64_t w = i * 97 % 16'777'216;
+    ASSERT_TRUE(store.insert(&w));
+  }
+  for (std::uint64_t i = 0; i < 100'000; i += 999) {
+    const std::uint64_t w = i * 97 % 16'777'216;
+    EXPECT_TRUE(store.contains(&w));
+    EXPECT_FALSE(store.insert(&w));
+    std::uint64_t back = ~0ULL;
+    store.load(i, &back);
+    EXPECT_EQ(back, w);
+  }
+  const std::uint64_t absent = 16'777'215;
+  EXPECT_FALSE(store.contains(&absent));
+  EXPECT_EQ(store.size(), 100'000u);
+  // n (n - 1) / 2^64 for n = 100 000
+  EXPECT_NEAR(store.omission_bound(), 1e5 * (1e5 - 1) / 18446744073709551616.0, 1e-20);
 }
 
 // src holds `n` tokens; t moves one to dst at a time: n + 1 markings in a line, then a deadlock.
@@ -301,6 +346,53 @@ TEST(PtStubborn, SameDeadlockVerdictAsTheFullSearchOnEveryShippedNet) {
     ++nets;
   }
   EXPECT_EQ(nets, 21);
+}
+
+TEST(PtHashCompaction, FindsTheExactStatesOnEveryShippedNetAndAnswersOnlyWhatTheyProve) {
+  if (!std::filesystem::is_directory(kDir)) GTEST_SKIP() << kDir << " is missing (no ../shared)";
+  int nets = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(kDir)) {
+    if (!entry.is_directory()) continue;
+    SCOPED_TRACE(entry.path().filename().string());
+    const auto text = read_file(entry.path().string() + "/model.pnml");
+    ASSERT_TRUE(text);
+    const PtNet net = parse(*text);
+    const PtAnalysis exact = analyse(net);
+    ASSERT_TRUE(exact.complete);
+    PtSearchOptions o;
+    o.hash_compaction = true;
+    const PtAnalysis compacted = analyse(net, o);
+    ASSERT_TRUE(compacted.complete);
+    EXPECT_TRUE(compacted.hash_compaction);
+    // With at most a few hundred thousand states a 63-bit collision is below 1e-8.
+    EXPECT_LT(compacted.omission_bound, 1e-8);
+    EXPECT_GT(compacted.omission_bound, 0.0);
+    EXPECT_EQ(compacted.states, exact.states);
+    EXPECT_EQ(compacted.edges, exact.edges);
+    EXPECT_EQ(compacted.max_tokens_in_place, exact.max_tokens_in_place);
+    EXPECT_EQ(compacted.max_tokens_per_marking, exact.max_tokens_per_marking);
+    EXPECT_EQ(compacted.deadlock, exact.deadlock);
+    // Only witnesses are answers: a FALSE that needs every state is UNKNOWN.
+    const PtContestAnswers want = contest_answers(exact);
+    const PtContestAnswers got = contest_answers(compacted);
+    EXPECT_EQ(got.deadlock, exact.deadlock ? PtVerdict::kTrue : PtVerdict::kUnknown);
+    EXPECT_EQ(got.one_safe, exact.one_safe ? PtVerdict::kUnknown : PtVerdict::kFalse);
+    EXPECT_EQ(got.quasi_liveness, exact.quasi_live ? PtVerdict::kTrue : PtVerdict::kUnknown);
+    EXPECT_EQ(got.stable_marking, exact.stable_marking ? PtVerdict::kUnknown : PtVerdict::kFalse);
+    EXPECT_EQ(got.liveness, exact.deadlock ? want.liveness : PtVerdict::kUnknown);
+    ++nets;
+  }
+  EXPECT_EQ(nets, 21);
+}
+
+TEST(PtHashCompaction, RepacksLikeTheExactSearch) {
+  PtSearchOptions o;
+  o.hash_compaction = true;
+  const PtAnalysis a = analyse(parse(counter_net(300)), o);
+  ASSERT_TRUE(a.complete);
+  EXPECT_EQ(a.states, 301u);
+  EXPECT_GE(a.repacks, 3);
+  EXPECT_EQ(contest_answers(a).deadlock, PtVerdict::kTrue);
 }
 
 TEST(PtStubborn, PhilosophersReduceAndKeepTheirDeadlock) {
