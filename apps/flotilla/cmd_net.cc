@@ -96,7 +96,7 @@ void print_text(const spn::PtNet& net, const AnalyseOptions& o, const spn::PtAna
   }
   if (a.reduced) std::cout << "stubborn-set reduction: the reduced graph's states and edges\n";
   if (a.hash_compaction) {
-    std::cout << "HASH COMPACTION: states with equal 64-bit hashes count as one (P(a state was "
+    std::cout << "HASH COMPACTION: states with equal 63-bit hashes count as one (P(a state was "
                  "missed) <= "
               << std::setprecision(2) << std::scientific << a.omission_bound << std::defaultfloat
               << "); counts are lower bounds, UNKNOWN is no answer\n";

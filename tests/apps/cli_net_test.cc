@@ -123,7 +123,7 @@ TEST_F(CliNet, HashCompactionIsLabelledAndAnswersOnlyWitnesses) {
   ASSERT_EQ(run("net philosophers 6 -o '" + net + "'").code, 0);
   const auto text = run("net analyse --hash-compaction '" + net + "'");
   ASSERT_EQ(text.code, 0) << text.err;
-  EXPECT_NE(text.out.find("HASH COMPACTION: states with equal 64-bit hashes count as one"),
+  EXPECT_NE(text.out.find("HASH COMPACTION: states with equal 63-bit hashes count as one"),
             std::string::npos)
       << text.out;
   EXPECT_NE(text.out.find("\nSTATES >= 729\n"), std::string::npos) << text.out;
