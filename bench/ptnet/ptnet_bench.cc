@@ -46,9 +46,10 @@ void search(benchmark::State& state, const std::shared_ptr<const PtNet>& net, Mo
 }
 
 void add(const std::string& name, const std::shared_ptr<const PtNet>& net, int iterations) {
-  for (auto [mode, suffix] :
+  for (const auto& [m, suffix] :
        {std::pair{Mode::kFull, "/full"}, std::pair{Mode::kStubborn, "/stubborn"},
         std::pair{Mode::kHashCompaction, "/hashcompact"}}) {
+    const Mode mode = m;  // a lambda cannot capture a structured binding before C++20 in clang 15
     auto* b = benchmark::RegisterBenchmark(
         (name + suffix).c_str(), [net, mode](benchmark::State& s) { search(s, net, mode); });
     b->Unit(benchmark::kMillisecond)->UseRealTime();

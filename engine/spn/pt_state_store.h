@@ -59,7 +59,9 @@ class PtMarkingChunks {
   void append(std::uint64_t index, const std::uint64_t* w, int words) {
     if ((index & (kChunkStates - 1)) == 0) chunks_.emplace_back(kChunkStates * bytes_ + kPadBytes);
     unsigned char* stored = write_at(index);
-    for (int i = 0; i < words; ++i) std::memcpy(stored + 8 * i, &w[i], 8);
+    for (std::size_t i = 0; i < static_cast<std::size_t>(words); ++i) {
+      std::memcpy(stored + 8 * i, &w[i], 8);
+    }
   }
   const unsigned char* at(std::uint64_t index) const {
     return chunks_[index >> kChunkShift].data() + (index & (kChunkStates - 1)) * bytes_;
@@ -67,7 +69,9 @@ class PtMarkingChunks {
   // Copies marking `index` into `w` (`words` words, zero-padded).
   void load(std::uint64_t index, std::uint64_t* w, int words) const {
     const unsigned char* stored = at(index);
-    for (int i = 0; i < words; ++i) std::memcpy(&w[i], stored + 8 * i, 8);  // within the padding
+    for (std::size_t i = 0; i < static_cast<std::size_t>(words); ++i) {
+      std::memcpy(&w[i], stored + 8 * i, 8);  // past the marking: the next one or the padding
+    }
     w[words - 1] &= tail_mask_;
   }
   // A stored marking against w, a word at a time (the bytes past the marking are masked off; w's
@@ -156,8 +160,9 @@ class PtStateStore {
   }
   void prefetch_candidate(std::uint64_t h) const {
     const std::uint32_t s = table_[static_cast<std::size_t>(h) & mask_];
-    if (s != 0 && (s & tag_mask_) == tag_of(h))
+    if (s != 0 && (s & tag_mask_) == tag_of(h)) {
       __builtin_prefetch(chunks_.at((s & ~tag_mask_) - 1));
+    }
   }
 
   // The state's number, or -1 when it is not stored.
