@@ -24,7 +24,8 @@ std::uint32_t tag_mask_for(std::size_t slots) {
 }  // namespace
 
 PtZeroedMemory::PtZeroedMemory(std::size_t bytes) : bytes_(bytes) {
-  void* p = mmap(nullptr, bytes_, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+  void* p = mmap(nullptr, bytes_, PROT_READ | PROT_WRITE,
+                 MAP_PRIVATE | MAP_ANONYMOUS | MAP_NORESERVE, -1, 0);
   if (p == MAP_FAILED) throw std::bad_alloc();
   data_ = static_cast<unsigned char*>(p);
   // Only advice: without transparent huge pages the memory works the same, only slower.
@@ -44,10 +45,10 @@ PtStateStore::PtStateStore(int state_bytes, int words) : words_(words), chunks_(
 }
 
 std::uint64_t PtMarkingChunks::bytes(std::uint64_t states) const {
-  const std::uint64_t full = states / kChunkStates;
-  const std::uint64_t used = (states % kChunkStates) * bytes_;
+  const std::uint64_t full = states / chunk_states_;
+  const std::uint64_t used = (states % chunk_states_) * bytes_;
   const std::uint64_t page = used >= kHugePage ? kHugePage : 4096;
-  return full * (kChunkStates * bytes_ + kPadBytes) + (used + page - 1) / page * page;
+  return full * (chunk_states_ * bytes_ + kPadBytes) + (used + page - 1) / page * page;
 }
 
 // Every state is hashed again (read in number order, so the chunks stream), in batches whose new

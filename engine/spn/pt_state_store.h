@@ -45,11 +45,13 @@ class PtZeroedMemory {
   std::size_t bytes_ = 0;
 };
 
-// The packed markings in state-number order, in chunks of 4 Mi states that never move.
+// The packed markings in state-number order, in chunks (up to 4 Mi states) that never move.
 class PtMarkingChunks {
  public:
   explicit PtMarkingChunks(int state_bytes)
       : bytes_(static_cast<std::size_t>(state_bytes)),
+        shift_(chunk_shift(bytes_)),
+        chunk_states_(std::size_t{1} << shift_),
         tail_mask_(bytes_ % 8 == 0 ? ~std::uint64_t{0}
                                    : (std::uint64_t{1} << (bytes_ % 8 * 8)) - 1) {}
 
@@ -57,14 +59,15 @@ class PtMarkingChunks {
   // whole words are written, the bytes past the marking land where the next one will be written
   // (or in the padding).
   void append(std::uint64_t index, const std::uint64_t* w, int words) {
-    if ((index & (kChunkStates - 1)) == 0) chunks_.emplace_back(kChunkStates * bytes_ + kPadBytes);
+    if ((index & (chunk_states_ - 1)) == 0)
+      chunks_.emplace_back(chunk_states_ * bytes_ + kPadBytes);
     unsigned char* stored = write_at(index);
     for (std::size_t i = 0; i < static_cast<std::size_t>(words); ++i) {
       std::memcpy(stored + 8 * i, &w[i], 8);
     }
   }
   const unsigned char* at(std::uint64_t index) const {
-    return chunks_[index >> kChunkShift].data() + (index & (kChunkStates - 1)) * bytes_;
+    return chunks_[index >> shift_].data() + (index & (chunk_states_ - 1)) * bytes_;
   }
   // Copies marking `index` into `w` (`words` words, zero-padded).
   void load(std::uint64_t index, std::uint64_t* w, int words) const {
@@ -95,14 +98,21 @@ class PtMarkingChunks {
 
  private:
   unsigned char* write_at(std::uint64_t index) {
-    return chunks_[index >> kChunkShift].data() + (index & (kChunkStates - 1)) * bytes_;
+    return chunks_[index >> shift_].data() + (index & (chunk_states_ - 1)) * bytes_;
   }
-  static constexpr int kChunkShift = 22;  // 4 Mi states a chunk: whole huge pages
-  static constexpr std::size_t kChunkStates = std::size_t{1} << kChunkShift;
+  // 4 Mi states a chunk (whole huge pages), fewer for markings past 16 bytes so that a chunk
+  // stays within 64 MiB (a mapping is reserved whole).
+  static int chunk_shift(std::size_t bytes) {
+    int shift = 22;
+    while (shift > 12 && (std::size_t{1} << shift) * bytes > (std::size_t{64} << 20)) --shift;
+    return shift;
+  }
   static constexpr std::size_t kPadBytes = 8;  // words are read and written past a chunk's last
                                                // state (words * 8 - bytes < 8)
 
   std::size_t bytes_;
+  int shift_;  // log2 of the states a chunk
+  std::size_t chunk_states_;
   std::uint64_t tail_mask_;  // the bytes of a marking's last, partly used word
   std::vector<PtZeroedMemory> chunks_;
 };

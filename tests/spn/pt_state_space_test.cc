@@ -97,6 +97,21 @@ TEST(PtStateStore, MarkingsOfSeveralWordsKeepTheirBytes) {
   EXPECT_EQ(store.find(other.data()), -1);
 }
 
+TEST(PtStateStore, LargeMarkingsGetSmallerChunks) {
+  // 4 000 bytes a marking: a chunk of 4 Mi of them would be a 16 GB mapping.
+  constexpr int kWords = 500;
+  PtStateStore store(kWords * 8, kWords);
+  std::vector<std::uint64_t> w(kWords, 0), back(kWords, 0);
+  for (std::uint64_t i = 0; i < 20'000; ++i) {
+    w[i % kWords] = i + 1;
+    ASSERT_TRUE(store.insert(w.data()).second);
+  }
+  store.load(19'999, back.data());
+  EXPECT_EQ(back, w);
+  EXPECT_EQ(store.find(w.data()), 19'999);
+  EXPECT_LT(store.bytes(), 20'000u * 4'000 + (std::uint64_t{4} << 20));
+}
+
 TEST(PtHashCompactedStore, KeepsHashesOnlyAndStillTheMarkingsInOrder) {
   PtHashCompactedStore store(3, 1);
   for (std::uint64_t i = 0; i < 100'000; ++i) {
