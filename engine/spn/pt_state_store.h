@@ -59,8 +59,9 @@ class PtMarkingChunks {
   // whole words are written, the bytes past the marking land where the next one will be written
   // (or in the padding).
   void append(std::uint64_t index, const std::uint64_t* w, int words) {
-    if ((index & (chunk_states_ - 1)) == 0)
+    if ((index & (chunk_states_ - 1)) == 0) {
       chunks_.emplace_back(chunk_states_ * bytes_ + kPadBytes);
+    }
     unsigned char* stored = write_at(index);
     for (std::size_t i = 0; i < static_cast<std::size_t>(words); ++i) {
       std::memcpy(stored + 8 * i, &w[i], 8);

@@ -109,7 +109,7 @@ TEST(PtStateStore, LargeMarkingsGetSmallerChunks) {
   store.load(19'999, back.data());
   EXPECT_EQ(back, w);
   EXPECT_EQ(store.find(w.data()), 19'999);
-  EXPECT_LT(store.bytes(), 20'000u * 4'000 + (std::uint64_t{4} << 20));
+  EXPECT_LT(store.bytes(), std::uint64_t{20'000} * 4'000 + (std::uint64_t{4} << 20));
 }
 
 TEST(PtHashCompactedStore, KeepsHashesOnlyAndStillTheMarkingsInOrder) {
