@@ -111,7 +111,7 @@ struct BatteryParams {
 struct ControlParams {
   double cruise_speed_mps = 1.5;
   double acceptance_radius_m = 2.0;
-  double lookahead_m = 4.0;           // line-of-sight lookahead distance
+  double lookahead_m = 8.0;           // line-of-sight lookahead distance
   double heading_kp = 2.0;            // vector angle (or differential) per rad of heading error
   double heading_kd = 0.8;            // per rad/s of yaw rate
   double speed_kp = 0.8;              // thrust fraction per m/s of speed error

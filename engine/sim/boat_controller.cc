@@ -7,12 +7,30 @@
 namespace flotilla::sim {
 namespace {
 
-// Path guidance.
+// Path guidance: line of sight along the leg, then the bow along the wanted ground velocity
+// corrected by the velocity error and its bounded integral.
+constexpr double kAimAtPointFraction = 0.5;       // aim at the leg's end within this x lookahead
 constexpr double kVelocityKp = 0.7;               // ground-velocity error gain of the guidance
-constexpr double kMaxCorrection_rad = 0.9;        // largest bow offset from the desired track
+constexpr double kMaxCorrection_rad = 0.9;        // largest bow offset from the wanted course
 constexpr double kFullCorrectionSpeed_mps = 1.2;  // below this the offset limit shrinks
 constexpr double kVelocityKi = 0.1;               // per s
 constexpr double kVelocityIntegralLimit_mps = 0.6;
+// Corners: the speed before a waypoint is capped, the lower the sharper the turn to the next leg.
+constexpr double kCornerFreeTurn_rad = 0.26;  // turns below this (15 deg) are taken at speed
+constexpr double kCornerFullTurn_rad = 1.57;  // ... from this (90 deg) on at kCornerSpeed_mps
+constexpr double kCornerSpeed_mps = 0.5;
+constexpr double kCornerDecel_ps =
+    0.35;  // the cap rises by this per m before the acceptance circle
+// Pivot turns: entered at a heading error above kPivotEnter_rad or with the point inside the
+// turning circle, left below kPivotExit_rad. Servo hard over, the fan in full-thrust bursts while
+// the surge speed is low and the yaw rate below what brings the bow to rest on the heading.
+constexpr double kTurnRadius_m = 4.0;  // the default hull's steady turn (docs/physics.md)
+constexpr double kPivotEnter_rad = 1.0;
+constexpr double kPivotExit_rad = 0.25;
+constexpr double kPivotMaxSurge_mps = 0.7;
+constexpr double kPivotMaxRate_radps = 0.8;
+constexpr double kPivotDecel_radps2 = 0.5;  // the yaw deceleration assumed with the fan off
+constexpr double kMinBearing_rad = 0.2;     // a point this close to the course is no pivot
 // Speed and turning.
 constexpr double kSpeedIntegralLimit = 0.3;  // fraction of full fan speed
 constexpr double kSpeedKi = 0.15;            // per (m/s s)
@@ -101,6 +119,7 @@ void BoatController::begin(ControlMode m) {
   station_on_ = false;
   speed_integral_ = 0.0;
   velocity_integral_ = Vec2::Zero();
+  pivot_side_ = 0.0;
   drift_mps_ = Vec2::Zero();
   released_s_ = 0.0;
 }
@@ -153,29 +172,29 @@ physics::ActuatorCommand BoatController::steer(const physics::BoatKinematics& k,
                                                const Vec2& to, double speed_mps, double dt_s) {
   const model::ControlParams& c = model_.control;
   const Vec2 pos = k.position_m.head<2>();
-  // Line-of-sight guidance: aim at the point `lookahead` ahead of our projection on the segment.
   const Vec2 seg = to - from;
   const double len = seg.norm();
-  Vec2 aim = to;
+  const Vec2 to_point = to - pos;
+  // Line-of-sight guidance (Fossen 2021, sec. 12.4): the course towards the point `lookahead`
+  // ahead of the boat's projection on the leg. Within half a lookahead of the leg's end, and on a
+  // leg too short to have a direction, towards the point itself, so it is hit, not passed beside.
+  double course_d = std::atan2(to_point.y(), to_point.x());
   if (len > 1e-6) {
     const Vec2 dir = seg / len;
-    const double along = std::clamp((pos - from).dot(dir), 0.0, len);
-    const double ahead = along + c.lookahead_m;
-    aim = ahead >= len ? to : Vec2(from + dir * ahead);
+    const Vec2 rel = pos - from;
+    const double along = rel.dot(dir);
+    const double cross = dir.x() * rel.y() - dir.y() * rel.x();  // left of the leg > 0
+    if (len - along > kAimAtPointFraction * c.lookahead_m) {
+      course_d = std::atan2(dir.y(), dir.x()) - std::atan(cross / c.lookahead_m);
+    }
   }
-  const Vec2 to_aim = aim - pos;
-  const double dist = to_aim.norm();
-  const Vec2 dir =
-      dist > 1e-9 ? Vec2(to_aim / dist) : Vec2(std::cos(k.yaw_rad), std::sin(k.yaw_rad));
-
-  // Velocity-vector guidance: an air-boat skids (no keel), so steering the bow at the aim point
-  // leaves the track far off in turns and in cross-currents. Point the bow (the thrust) along the
-  // desired ground velocity plus a correction of the ground-velocity error, with a bounded integral
-  // that learns a steady cross-current; the correction turns the bow at most kMaxCorrection_rad off
-  // the track, less at low speed where it would only make the hull skid.
+  // Velocity-vector guidance: an air-boat has no keel and skids -- its velocity lags its bow by
+  // seconds (the sway decays with m_y / Y_v) -- so the bow, i.e. the thrust, points along the
+  // wanted ground velocity plus a correction of the ground-velocity error, with a bounded
+  // integral that learns a steady cross-current. The fan then also takes off the skid. The
+  // correction turns the bow at most kMaxCorrection_rad off the course, less at low speed.
   const Vec2 v_ground = k.velocity_world_mps.head<2>();
-  const Vec2 v_des = dir * speed_mps;
-  const double track = std::atan2(v_des.y(), v_des.x());
+  const Vec2 v_des = Vec2(std::cos(course_d), std::sin(course_d)) * speed_mps;
   const Vec2 v_err = v_des - v_ground;
   velocity_integral_ += v_err * (kVelocityKi * dt_s);
   if (velocity_integral_.norm() > kVelocityIntegralLimit_mps) {
@@ -183,9 +202,57 @@ physics::ActuatorCommand BoatController::steer(const physics::BoatKinematics& k,
   }
   const Vec2 push = v_des + kVelocityKp * v_err + velocity_integral_;
   const double cap = kMaxCorrection_rad * std::min(1.0, speed_mps / kFullCorrectionSpeed_mps);
-  const double heading_d =
-      track + std::clamp(wrap_angle(std::atan2(push.y(), push.x()) - track), -cap, cap);
+  double heading_d = course_d;
+  if (push.norm() > 1e-9) {
+    heading_d += std::clamp(wrap_angle(std::atan2(push.y(), push.x()) - course_d), -cap, cap);
+  }
+  // A turn the hull cannot make at speed is made as a pivot: a large heading error, or the point
+  // inside the turning circle -- at bearing theta off the course the circle through a point d
+  // away has radius d / (2 sin theta); the bearing is taken off the track, not the bow, as the
+  // hull skids. Without it the boat orbits a point it passes close by.
+  const double err = wrap_angle(heading_d - k.yaw_rad);
+  const double track =
+      v_ground.norm() > kPivotMaxSurge_mps ? std::atan2(v_ground.y(), v_ground.x()) : k.yaw_rad;
+  const double bearing = std::abs(wrap_angle(std::atan2(to_point.y(), to_point.x()) - track));
+  const bool inside_circle =
+      bearing > kMinBearing_rad &&
+      to_point.norm() < 2.0 * kTurnRadius_m * std::sin(std::min(bearing, 0.5 * M_PI));
+  if (pivot_side_ != 0.0) {
+    if (std::abs(err) <= kPivotExit_rad) pivot_side_ = 0.0;
+  } else if (std::abs(err) > kPivotEnter_rad || inside_circle) {
+    pivot_side_ = sgn(err);
+  }
+  if (pivot_side_ != 0.0) return pivot(k, heading_d);
   return actuate(k, heading_d, speed_mps, dt_s);
+}
+
+physics::ActuatorCommand BoatController::pivot(const physics::BoatKinematics& k,
+                                               double heading_d) const {
+  // The side is kept for the whole turn: a wanted heading that moves through the stern would
+  // otherwise turn the bow back and forth.
+  const double side = pivot_side_;
+  double err = wrap_angle(heading_d - k.yaw_rad) * side;  // still to turn, > 0 towards `side`
+  if (err < -0.5 * M_PI) err += 2.0 * M_PI;
+  const double rate = k.angular_body_radps.z() * side;  // towards the wanted heading > 0
+  const double wanted =
+      std::min(kPivotMaxRate_radps, std::sqrt(2.0 * kPivotDecel_radps2 * std::max(0.0, err)));
+  // Thrust only once the surge has nearly died: a fan turning a boat that still has way on
+  // slews it sideways round a wide arc.
+  const bool burst = rate < wanted && k.velocity_body_mps.x() < kPivotMaxSurge_mps;
+  physics::ActuatorCommand cmd;
+  if (model_.actuators.layout == model::ActuatorLayout::kVectored) {
+    const model::Fan& fan = model_.actuators.fans.front();
+    cmd.fan_fraction[0] = burst ? 1.0 : 0.0;
+    cmd.vector_angle_rad = sgn(fan.position_m.x()) * side * model_.actuators.max_vector_angle_rad;
+  } else {
+    // Only the fan on the outside of the turn: the right fan (negative y) turns the boat left.
+    const bool first_is_left = model_.actuators.fans[0].position_m.y() > 0.0;
+    const bool left_turn = side > 0.0;
+    const double on = burst ? 1.0 : 0.0;
+    cmd.fan_fraction[0] = (first_is_left != left_turn) ? on : 0.0;
+    cmd.fan_fraction[1] = (first_is_left != left_turn) ? 0.0 : on;
+  }
+  return cmd;
 }
 
 physics::ActuatorCommand BoatController::actuate(const physics::BoatKinematics& k, double heading_d,
@@ -264,6 +331,8 @@ physics::ActuatorCommand BoatController::update(const physics::BoatKinematics& k
       double speed = speed_mps_;
       if (mode_ == ControlMode::kGoto || next_ + 1 == path_.size()) {
         speed = arrival_speed(k, path_[next_], speed);
+      } else {
+        speed = corner_speed(pos, speed);
       }
       return steer(k, segment_start_, path_[next_], speed, dt_s);
     }
@@ -304,6 +373,20 @@ physics::ActuatorCommand BoatController::update(const physics::BoatKinematics& k
     }
   }
   return {};
+}
+
+double BoatController::corner_speed(const Vec2& pos, double speed_mps) const {
+  const Vec2& w = path_[next_];
+  const Vec2 in = w - segment_start_;
+  const Vec2 out = path_[next_ + 1] - w;
+  if (in.norm() < 1e-6 || out.norm() < 1e-6) return speed_mps;
+  const double turn =
+      std::abs(wrap_angle(std::atan2(out.y(), out.x()) - std::atan2(in.y(), in.x())));
+  const double share = std::clamp(
+      (turn - kCornerFreeTurn_rad) / (kCornerFullTurn_rad - kCornerFreeTurn_rad), 0.0, 1.0);
+  const double at_corner = speed_mps + share * (std::min(kCornerSpeed_mps, speed_mps) - speed_mps);
+  const double before = std::max(0.0, (w - pos).norm() - radius_m_);
+  return std::min(speed_mps, at_corner + kCornerDecel_ps * before);
 }
 
 bool BoatController::bow_into_drift(const physics::BoatKinematics& k) const {
@@ -349,7 +432,7 @@ void BoatController::append_state(std::vector<double>& out) const {
   out.insert(out.end(), {static_cast<double>(mode_), static_cast<double>(next_),
                          static_cast<double>(path_.size()), segment_start_.x(), segment_start_.y(),
                          speed_integral_, velocity_integral_.x(), velocity_integral_.y(),
-                         station_on_ ? 1.0 : 0.0});
+                         pivot_side_, station_on_ ? 1.0 : 0.0});
   tracking_.append_state(out);
 }
 

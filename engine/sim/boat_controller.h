@@ -1,5 +1,6 @@
 // Boat-level control, run at the control rate: path following through waypoints (line-of-sight
-// guidance with course-over-ground correction, heading PD, speed feed-forward + PI), go-to-point,
+// guidance with course-over-ground correction, slowing before sharp corners, pivot turns for
+// turns the hull cannot make at speed, heading PD, speed feed-forward + PI), go-to-point,
 // station keeping the way the real boats do it (motors off inside the radius, on when drifted out),
 // and stop. Produces actuator commands for the vectored or the differential fan layout.
 #pragma once
@@ -69,6 +70,10 @@ class BoatController {
  private:
   physics::ActuatorCommand steer(const physics::BoatKinematics& k, const Vec2& from, const Vec2& to,
                                  double speed_mps, double dt_s);
+  // Turning nearly on the spot towards `heading_d` (see steer()).
+  physics::ActuatorCommand pivot(const physics::BoatKinematics& k, double heading_d) const;
+  // The speed cap before waypoint `next_`: lower the sharper the turn the next leg needs.
+  double corner_speed(const Vec2& pos, double speed_mps) const;
   // Heading PD and speed control for a wanted heading and surge speed; `max_vector_rad` limits the
   // servo command below the actuator's own limit.
   physics::ActuatorCommand actuate(const physics::BoatKinematics& k, double heading_d,
@@ -96,6 +101,7 @@ class BoatController {
   bool station_on_ = false;
   double speed_integral_ = 0.0;
   Vec2 velocity_integral_{0.0, 0.0};  // integral of the ground-velocity error (m/s)
+  double pivot_side_ = 0.0;           // turning on the spot (steer()): +1 left, -1 right, 0 not
   Vec2 drift_mps_{0.0, 0.0};          // station keeping: drift velocity seen with motors off
   double released_s_ = 0.0;           // station keeping: time since the motors stopped
   PathTracking tracking_;
