@@ -196,7 +196,8 @@ physics::ActuatorCommand BoatController::steer(const physics::BoatKinematics& k,
   const Vec2 v_ground = k.velocity_world_mps.head<2>();
   const Vec2 v_des = Vec2(std::cos(course_d), std::sin(course_d)) * speed_mps;
   const Vec2 v_err = v_des - v_ground;
-  velocity_integral_ += v_err * (kVelocityKi * dt_s);
+  // (Not while pivoting: the error then is the turn itself, not a current, and would wind up.)
+  if (pivot_side_ == 0.0) velocity_integral_ += v_err * (kVelocityKi * dt_s);
   if (velocity_integral_.norm() > kVelocityIntegralLimit_mps) {
     velocity_integral_ *= kVelocityIntegralLimit_mps / velocity_integral_.norm();
   }
