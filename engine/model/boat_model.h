@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -39,8 +40,12 @@ struct Hull {
   double bottom_z_m = -0.05;  // hull bottom plane below the body origin (body z)
   // Roll or pitch beyond this (full fidelity) is a capsize: thrust cut, the boat out of the run.
   double capsize_angle_rad = 1.0472;  // 60 deg
-  int columns_x = 6;                  // point-column grid, along x
-  int columns_y = 3;                  // across y
+  // A shore contact that begins with the boat closing on the shore faster than this (m/s) is a
+  // grounding: thrust cut, the boat out of the run, like a capsize. None (the default): a contact
+  // never grounds the boat (docs/physics.md, "Capsizes and groundings").
+  std::optional<double> aground_speed_mps;
+  int columns_x = 6;  // point-column grid, along x
+  int columns_y = 3;  // across y
 };
 
 // Fossen-style lumped hydrodynamics (body frame), all coefficients >= 0.
@@ -118,6 +123,10 @@ struct ControlParams {
   double station_radius_m = 3.0;      // station keeping: the radius to stay within (default)
   double station_hysteresis_m = 1.5;  // motors on when drifted beyond radius - hysteresis; off
                                       // again within 0.4 radius with the bow into the current
+  // Boat-boat avoidance (ORCA, engine/sim/collision_avoidance.h) while following paths.
+  bool avoidance = true;
+  double avoidance_margin_m = 1.0;         // added to the collision box's bounding circle
+  double avoidance_time_horizon_s = 10.0;  // collisions further ahead are not avoided yet
 };
 
 struct BoatModel {

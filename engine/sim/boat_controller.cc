@@ -29,8 +29,9 @@ constexpr double kPivotEnter_rad = 1.0;
 constexpr double kPivotExit_rad = 0.25;
 constexpr double kPivotMaxSurge_mps = 0.7;
 constexpr double kPivotMaxRate_radps = 0.8;
-constexpr double kPivotDecel_radps2 = 0.5;  // the yaw deceleration assumed with the fan off
-constexpr double kMinBearing_rad = 0.2;     // a point this close to the course is no pivot
+constexpr double kPivotDecel_radps2 = 0.5;   // the yaw deceleration assumed with the fan off
+constexpr double kMinBearing_rad = 0.2;      // a point this close to the course is no pivot
+constexpr double kMinAvoidSpeed_mps = 1e-3;  // slowest velocity avoidance hands to the guidance
 // Speed and turning.
 constexpr double kSpeedIntegralLimit = 0.3;  // fraction of full fan speed
 constexpr double kSpeedKi = 0.15;            // per (m/s s)
@@ -194,7 +195,9 @@ physics::ActuatorCommand BoatController::steer(const physics::BoatKinematics& k,
   // integral that learns a steady cross-current. The fan then also takes off the skid. The
   // correction turns the bow at most kMaxCorrection_rad off the course, less at low speed.
   const Vec2 v_ground = k.velocity_world_mps.head<2>();
-  const Vec2 v_des = Vec2(std::cos(course_d), std::sin(course_d)) * speed_mps;
+  // The reactive avoidance layer may change the wanted velocity (collision_avoidance.h).
+  const Vec2 v_des = avoid(Vec2(std::cos(course_d), std::sin(course_d)) * speed_mps, speed_mps);
+  if (speed_mps > 0.0) course_d = std::atan2(v_des.y(), v_des.x());
   const Vec2 v_err = v_des - v_ground;
   // (Not while pivoting: the error then is the turn itself, not a current, and would wind up.)
   if (pivot_side_ == 0.0) velocity_integral_ += v_err * (kVelocityKi * dt_s);
@@ -254,6 +257,20 @@ physics::ActuatorCommand BoatController::pivot(const physics::BoatKinematics& k,
     cmd.fan_fraction[1] = (first_is_left != left_turn) ? 0.0 : on;
   }
   return cmd;
+}
+
+Vec2 BoatController::avoid(const Vec2& v_des, double& speed_mps) const {
+  if ((mode_ != ControlMode::kPath && mode_ != ControlMode::kGoto) ||
+      avoidance_.neighbours.empty()) {
+    return v_des;
+  }
+  Vec2 v = safe_velocity(avoidance_, v_des);
+  if (v == v_des) return v_des;  // nothing in the way: speed_mps stays as it was, bit for bit
+  // Told to stop: keep the bow along the wanted track (a heading from a zero vector is arbitrary).
+  const double n = v_des.norm();
+  if (v.norm() < kMinAvoidSpeed_mps && n > 0.0) v = v_des * (kMinAvoidSpeed_mps / n);
+  speed_mps = v.norm();
+  return v;
 }
 
 physics::ActuatorCommand BoatController::actuate(const physics::BoatKinematics& k, double heading_d,

@@ -51,6 +51,9 @@ struct BoatStats {
   int collisions = 0;       // contacts begun (boats and shores)
   int waypoints_reached = 0;
   bool capsized = false;  // rolled or pitched beyond the model's capsize angle (full fidelity)
+  bool grounded = false;  // ran onto a shore faster than the model's aground speed
+  // Capsized or grounded: thrust cut for good, no more control, no more commands.
+  bool out_of_run() const { return capsized || grounded; }
 };
 
 struct SimulationOptions {
@@ -120,8 +123,16 @@ class Simulation {
   struct BoatRuntime;
   void apply_due_commands();
   void control_step();
+  // Boat-boat avoidance: whether boat `boat` avoids now (scenario and model keys on, following a
+  // path or going to a point, not capsized), and each boat's neighbours for this control step.
+  bool avoids(std::size_t boat) const;
+  void set_avoidance_inputs(const std::vector<physics::BoatKinematics>& ks);
   // Full fidelity: a boat tilted beyond its model's capsize angle is out (thrust cut, no control).
   void check_capsizes();
+  // A shore contact begun faster than the model's aground speed grounds the boat (out, the same).
+  void check_grounding(const physics::ContactBegin& contact);
+  // Cuts the thrust of a capsized or grounded boat for good and stops its controller.
+  void take_out(int boat);
   void emit(int boat, SimEventKind kind, SimEventPayload payload = {});
 
   world::ScenarioSpec scenario_;
@@ -135,6 +146,7 @@ class Simulation {
   fields::WindField wind_;
   std::unique_ptr<physics::WaterWorld> world_;
   std::vector<BoatRuntime> boats_;
+  std::vector<ShoreSegment> shores_;  // every edge of the water, the islands and the obstacles
   std::size_t next_command_ = 0;
   std::vector<SimEvent> events_;
   std::vector<MissionRecord> mission_records_;
