@@ -112,11 +112,19 @@ struct BatteryParams {
   double critical_fraction = 0.15;  // BatteryCritical below this fraction
 };
 
+// How the path follower steers (engine/sim/boat_controller.h, docs/physics.md "Guidance").
+enum class Guidance {
+  kVelocityVector,  // aim point ahead on the leg, bow along the corrected ground velocity
+  kPivotTurns,      // line of sight, slowing before corners, turns on the spot where needed
+};
+
 // Boat-level controller gains (path following, heading, speed, station keeping).
 struct ControlParams {
   double cruise_speed_mps = 1.5;
   double acceptance_radius_m = 2.0;
-  double lookahead_m = 8.0;           // line-of-sight lookahead distance
+  Guidance guidance = Guidance::kVelocityVector;
+  double lookahead_m = 4.0;           // velocity_vector: the aim point's distance ahead on the leg
+  double los_lookahead_m = 8.0;       // pivot_turns: the line of sight's lookahead along the leg
   double heading_kp = 2.0;            // vector angle (or differential) per rad of heading error
   double heading_kd = 0.8;            // per rad/s of yaw rate
   double speed_kp = 0.8;              // thrust fraction per m/s of speed error

@@ -211,7 +211,12 @@ void read_control(const YamlValue& v, ControlParams& c, DiagnosticSink& sink) {
   MapReader r(v, sink, "control");
   read_number(r, "cruise_speed_mps", c.cruise_speed_mps, kPositive);
   read_number(r, "acceptance_radius_m", c.acceptance_radius_m, kPositive);
+  c.guidance = r.optional_choice<Guidance>("guidance", "guidance",
+                                           {{"velocity_vector", Guidance::kVelocityVector},
+                                            {"pivot_turns", Guidance::kPivotTurns}})
+                   .value_or(c.guidance);
   read_number(r, "lookahead_m", c.lookahead_m, kPositive);
+  read_number(r, "los_lookahead_m", c.los_lookahead_m, kPositive);
   read_number(r, "heading_kp_per_rad", c.heading_kp, kNonNegative);
   read_number(r, "heading_kd_s", c.heading_kd, kNonNegative);
   read_number(r, "speed_kp_s_per_m", c.speed_kp, kNonNegative);

@@ -28,6 +28,7 @@ constexpr double kTurnRadius_m = 4.0;  // the default hull's steady turn (docs/p
 constexpr double kPivotEnter_rad = 1.0;
 constexpr double kPivotExit_rad = 0.25;
 constexpr double kPivotMaxSurge_mps = 0.7;
+constexpr double kPivotMaxSpeed_mps = 0.9;  // surge and sway together
 constexpr double kPivotMaxRate_radps = 0.8;
 constexpr double kPivotDecel_radps2 = 0.5;   // the yaw deceleration assumed with the fan off
 constexpr double kMinBearing_rad = 0.2;      // a point this close to the course is no pivot
@@ -171,6 +172,54 @@ std::vector<Vec2> BoatController::remaining_path() const {
 
 physics::ActuatorCommand BoatController::steer(const physics::BoatKinematics& k, const Vec2& from,
                                                const Vec2& to, double speed_mps, double dt_s) {
+  return model_.control.guidance == model::Guidance::kPivotTurns
+             ? steer_pivot_turns(k, from, to, speed_mps, dt_s)
+             : steer_velocity_vector(k, from, to, speed_mps, dt_s);
+}
+
+physics::ActuatorCommand BoatController::steer_velocity_vector(const physics::BoatKinematics& k,
+                                                               const Vec2& from, const Vec2& to,
+                                                               double speed_mps, double dt_s) {
+  const model::ControlParams& c = model_.control;
+  const Vec2 pos = k.position_m.head<2>();
+  // Line-of-sight guidance: aim at the point `lookahead` ahead of our projection on the segment.
+  const Vec2 seg = to - from;
+  const double len = seg.norm();
+  Vec2 aim = to;
+  if (len > 1e-6) {
+    const Vec2 dir = seg / len;
+    const double along = std::clamp((pos - from).dot(dir), 0.0, len);
+    const double ahead = along + c.lookahead_m;
+    aim = ahead >= len ? to : Vec2(from + dir * ahead);
+  }
+  const Vec2 to_aim = aim - pos;
+  const double dist = to_aim.norm();
+  const Vec2 dir =
+      dist > 1e-9 ? Vec2(to_aim / dist) : Vec2(std::cos(k.yaw_rad), std::sin(k.yaw_rad));
+
+  // Velocity-vector guidance: an air-boat skids (no keel), so steering the bow at the aim point
+  // leaves the track far off in turns and in cross-currents. Point the bow (the thrust) along the
+  // desired ground velocity plus a correction of the ground-velocity error, with a bounded integral
+  // that learns a steady cross-current; the correction turns the bow at most kMaxCorrection_rad off
+  // the track, less at low speed where it would only make the hull skid.
+  const Vec2 v_ground = k.velocity_world_mps.head<2>();
+  const Vec2 v_des = avoid(dir * speed_mps, speed_mps);
+  const double track = std::atan2(v_des.y(), v_des.x());
+  const Vec2 v_err = v_des - v_ground;
+  velocity_integral_ += v_err * (kVelocityKi * dt_s);
+  if (velocity_integral_.norm() > kVelocityIntegralLimit_mps) {
+    velocity_integral_ *= kVelocityIntegralLimit_mps / velocity_integral_.norm();
+  }
+  const Vec2 push = v_des + kVelocityKp * v_err + velocity_integral_;
+  const double cap = kMaxCorrection_rad * std::min(1.0, speed_mps / kFullCorrectionSpeed_mps);
+  const double heading_d =
+      track + std::clamp(wrap_angle(std::atan2(push.y(), push.x()) - track), -cap, cap);
+  return actuate(k, heading_d, speed_mps, dt_s);
+}
+
+physics::ActuatorCommand BoatController::steer_pivot_turns(const physics::BoatKinematics& k,
+                                                           const Vec2& from, const Vec2& to,
+                                                           double speed_mps, double dt_s) {
   const model::ControlParams& c = model_.control;
   const Vec2 pos = k.position_m.head<2>();
   const Vec2 seg = to - from;
@@ -185,8 +234,8 @@ physics::ActuatorCommand BoatController::steer(const physics::BoatKinematics& k,
     const Vec2 rel = pos - from;
     const double along = rel.dot(dir);
     const double cross = dir.x() * rel.y() - dir.y() * rel.x();  // left of the leg > 0
-    if (len - along > kAimAtPointFraction * c.lookahead_m) {
-      course_d = std::atan2(dir.y(), dir.x()) - std::atan(cross / c.lookahead_m);
+    if (len - along > kAimAtPointFraction * c.los_lookahead_m) {
+      course_d = std::atan2(dir.y(), dir.x()) - std::atan(cross / c.los_lookahead_m);
     }
   }
   // Velocity-vector guidance: an air-boat has no keel and skids -- its velocity lags its bow by
@@ -222,7 +271,14 @@ physics::ActuatorCommand BoatController::steer(const physics::BoatKinematics& k,
       bearing > kMinBearing_rad &&
       to_point.norm() < 2.0 * kTurnRadius_m * std::sin(std::min(bearing, 0.5 * M_PI));
   if (pivot_side_ != 0.0) {
-    if (std::abs(err) <= kPivotExit_rad) pivot_side_ = 0.0;
+    const double towards_side = err * pivot_side_;
+    if (std::abs(err) <= kPivotExit_rad) {
+      pivot_side_ = 0.0;
+    } else if (towards_side < 0.0 && towards_side > -0.5 * M_PI) {
+      // Overshot, or the wanted heading moved to the other side (not through the stern): turn
+      // back. Kept, the side would leave the boat at rest with no wish to turn.
+      pivot_side_ = -pivot_side_;
+    }
   } else if (std::abs(err) > kPivotEnter_rad || inside_circle) {
     pivot_side_ = sgn(err);
   }
@@ -240,9 +296,10 @@ physics::ActuatorCommand BoatController::pivot(const physics::BoatKinematics& k,
   const double rate = k.angular_body_radps.z() * side;  // towards the wanted heading > 0
   const double wanted =
       std::min(kPivotMaxRate_radps, std::sqrt(2.0 * kPivotDecel_radps2 * std::max(0.0, err)));
-  // Thrust only once the surge has nearly died: a fan turning a boat that still has way on
-  // slews it sideways round a wide arc.
-  const bool burst = rate < wanted && k.velocity_body_mps.x() < kPivotMaxSurge_mps;
+  // Thrust only once the hull has nearly stopped, sideways too: a fan turning a boat that still
+  // has way on -- or that its own side force has set sliding -- slews it round a wide arc.
+  const bool burst = rate < wanted && k.velocity_body_mps.x() < kPivotMaxSurge_mps &&
+                     k.velocity_body_mps.head<2>().norm() < kPivotMaxSpeed_mps;
   physics::ActuatorCommand cmd;
   if (model_.actuators.layout == model::ActuatorLayout::kVectored) {
     const model::Fan& fan = model_.actuators.fans.front();
@@ -349,7 +406,7 @@ physics::ActuatorCommand BoatController::update(const physics::BoatKinematics& k
       double speed = speed_mps_;
       if (mode_ == ControlMode::kGoto || next_ + 1 == path_.size()) {
         speed = arrival_speed(k, path_[next_], speed);
-      } else {
+      } else if (model_.control.guidance == model::Guidance::kPivotTurns) {
         speed = corner_speed(pos, speed);
       }
       return steer(k, segment_start_, path_[next_], speed, dt_s);
@@ -450,7 +507,8 @@ void BoatController::append_state(std::vector<double>& out) const {
   out.insert(out.end(), {static_cast<double>(mode_), static_cast<double>(next_),
                          static_cast<double>(path_.size()), segment_start_.x(), segment_start_.y(),
                          speed_integral_, velocity_integral_.x(), velocity_integral_.y(),
-                         pivot_side_, station_on_ ? 1.0 : 0.0});
+                         station_on_ ? 1.0 : 0.0});
+  if (model_.control.guidance == model::Guidance::kPivotTurns) out.push_back(pivot_side_);
   tracking_.append_state(out);
 }
 

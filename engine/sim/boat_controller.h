@@ -40,6 +40,8 @@ const char* to_string(ControlEventKind k);
 class BoatController {
  public:
   explicit BoatController(const model::BoatModel& model);
+  // The path follower, in place of the model's control.guidance (a scenario's sim.guidance).
+  void set_guidance(model::Guidance g) { model_.control.guidance = g; }
 
   // Follows `waypoints` in order from the current position. Speed and acceptance radius default to
   // the model's cruise speed and acceptance radius.
@@ -78,8 +80,13 @@ class BoatController {
   void append_state(std::vector<double>& out) const;
 
  private:
+  // Towards `to` along the leg from `from`, by the model's guidance.
   physics::ActuatorCommand steer(const physics::BoatKinematics& k, const Vec2& from, const Vec2& to,
                                  double speed_mps, double dt_s);
+  physics::ActuatorCommand steer_velocity_vector(const physics::BoatKinematics& k, const Vec2& from,
+                                                 const Vec2& to, double speed_mps, double dt_s);
+  physics::ActuatorCommand steer_pivot_turns(const physics::BoatKinematics& k, const Vec2& from,
+                                             const Vec2& to, double speed_mps, double dt_s);
   // Turning nearly on the spot towards `heading_d` (see steer()).
   physics::ActuatorCommand pivot(const physics::BoatKinematics& k, double heading_d) const;
   // The speed cap before waypoint `next_`: lower the sharper the turn the next leg needs.

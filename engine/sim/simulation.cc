@@ -121,6 +121,12 @@ Simulation::Simulation(world::ScenarioSpec scenario,
                                  spec.position_m,
                                  {},
                                  {}});
+    if (scenario_.sim.guidance) {
+      boats_.back().controller.set_guidance(*scenario_.sim.guidance ==
+                                                    world::PathGuidance::kPivotTurns
+                                                ? model::Guidance::kPivotTurns
+                                                : model::Guidance::kVelocityVector);
+    }
   }
 }
 

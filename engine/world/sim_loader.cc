@@ -94,6 +94,9 @@ SimSettings read_sim(const LayeredValue& value, DiagnosticSink& sink) {
   s.record_rate_hz = m.number("record_rate_hz", rate_bounds(), s.record_rate_hz);
   s.stop_when_idle = m.optional_bool("stop_when_idle", s.stop_when_idle);
   s.avoidance = m.optional_bool("avoidance", s.avoidance);
+  s.guidance = m.choice<PathGuidance>("guidance", "guidance",
+                                      {{"velocity_vector", PathGuidance::kVelocityVector},
+                                       {"pivot_turns", PathGuidance::kPivotTurns}});
   const SourceLocation dt_where = dt ? m.get("dt_s").where() : SourceLocation{};
   check_rate(m, "control_rate_hz", s.control_rate_hz, s.dt_s, dt_where);
   check_rate(m, "record_rate_hz", s.record_rate_hz, s.dt_s, dt_where);

@@ -125,6 +125,9 @@ struct CommandSpec {
   SourceLocation where;
 };
 
+// The boat models' path followers (model::Guidance), as a scenario may choose them for all boats.
+enum class PathGuidance { kVelocityVector, kPivotTurns };
+
 struct SimSettings {
   Fidelity fidelity = Fidelity::kFull;
   double dt_s = 1.0 / 240.0;  // physics step
@@ -134,6 +137,8 @@ struct SimSettings {
   double record_rate_hz = 10.0;   // recorder samples boat states at this rate
   bool stop_when_idle = false;    // end early once every boat finished its commands
   bool avoidance = true;          // boat-boat avoidance for boats whose model has it on
+  // The path follower of every boat, overriding its model's control.guidance (none: the model's).
+  std::optional<PathGuidance> guidance;
 };
 
 struct ScenarioSpec {

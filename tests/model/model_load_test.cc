@@ -108,7 +108,9 @@ TEST(ModelLoad, AirboatSidecarParameters) {
   const ControlParams& c = m.control;
   EXPECT_DOUBLE_EQ(c.cruise_speed_mps, 1.5);
   EXPECT_DOUBLE_EQ(c.acceptance_radius_m, 2.0);
-  EXPECT_DOUBLE_EQ(c.lookahead_m, 8.0);
+  EXPECT_DOUBLE_EQ(c.lookahead_m, 4.0);
+  EXPECT_DOUBLE_EQ(c.los_lookahead_m, 8.0);
+  EXPECT_EQ(c.guidance, Guidance::kVelocityVector);
   EXPECT_DOUBLE_EQ(c.heading_kp, 2.0);
   EXPECT_DOUBLE_EQ(c.heading_kd, 0.8);
   EXPECT_DOUBLE_EQ(c.speed_kp, 0.8);
@@ -197,7 +199,7 @@ TEST(ModelLoad, OmittedSidecarKeysKeepTheNoteDefaults) {
   ASSERT_EQ(m.actuators.fans.size(), 1u);
   EXPECT_DOUBLE_EQ(m.actuators.fans[0].diameter_m, 0.30);
   EXPECT_DOUBLE_EQ(m.battery.units_per_m, 0.05);
-  EXPECT_DOUBLE_EQ(m.control.lookahead_m, 8.0);
+  EXPECT_DOUBLE_EQ(m.control.lookahead_m, 4.0);
 }
 
 TEST(ModelLoad, PrimitiveVisualsAndCollisionUnion) {

@@ -155,6 +155,18 @@ TEST(Sidecar, UnknownLayout) {
             "  hint: did you mean 'differential'?");
 }
 
+TEST(Sidecar, GuidanceIsAChoice) {
+  BoatModel m;
+  EXPECT_EQ(errors("control:\n  guidance: pivot_turns\n  los_lookahead_m: 6\n", &m), "ok");
+  EXPECT_EQ(m.control.guidance, Guidance::kPivotTurns);
+  EXPECT_DOUBLE_EQ(m.control.los_lookahead_m, 6.0);
+  EXPECT_EQ(errors("control:\n  guidance: pivot\n"),
+            "models/boat/boat.yaml:2:13: error: control.guidance: unknown guidance 'pivot'\n"
+            "  hint: one of: velocity_vector, pivot_turns");
+  EXPECT_EQ(errors("control:\n  los_lookahead_m: 0\n"),
+            "models/boat/boat.yaml:2:20: error: control.los_lookahead_m must be > 0, got 0");
+}
+
 TEST(Sidecar, TimesRatesAndChoicesAreChecked) {
   EXPECT_EQ(errors("battery:\n  interval_s: 1e300\n"),
             "models/boat/boat.yaml:2:15: error: battery.interval_s must be <= 1e+07, got 1e+300\n"

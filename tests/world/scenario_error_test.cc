@@ -126,6 +126,13 @@ TEST_F(ScenarioError, UnknownFidelity) {
             at(7, 17) + "sim.fidelity: unknown fidelity 'plannar'\n  hint: did you mean 'planar'?");
 }
 
+TEST_F(ScenarioError, UnknownGuidance) {
+  EXPECT_EQ(sim_errors("sim: {guidance: velocity}\n"),
+            at(7, 17) +
+                "sim.guidance: unknown guidance 'velocity'\n"
+                "  hint: one of: velocity_vector, pivot_turns");
+}
+
 TEST_F(ScenarioError, NonPositiveDt) {
   EXPECT_EQ(sim_errors("sim: {dt_s: 0}\n"), at(7, 13) + "sim.dt_s must be > 0, got 0");
 }
