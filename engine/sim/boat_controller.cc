@@ -480,7 +480,9 @@ physics::ActuatorCommand BoatController::hold(const physics::BoatKinematics& k, 
   const double d = to_target.norm();
   if (drift_mps_.norm() <= kMinDrift_mps || d > radius_m_) {
     const double speed = arrival_speed(k, target_, std::min(speed_mps_, kHoldReturnSpeed_mps));
-    return steer(k, segment_start_, target_, speed, dt_s);
+    // (The velocity-vector follower with either guidance: a pivot's bursts carry the hull a few
+    // metres, which a return into a small radius cannot afford.)
+    return steer_velocity_vector(k, segment_start_, target_, speed, dt_s);
   }
   // Wanted ground velocity towards the point; through the water that is v_des - current.
   const Vec2 upstream = -drift_mps_.normalized();
