@@ -109,6 +109,8 @@ TEST(ModelLoad, AirboatSidecarParameters) {
   EXPECT_DOUBLE_EQ(c.cruise_speed_mps, 1.5);
   EXPECT_DOUBLE_EQ(c.acceptance_radius_m, 2.0);
   EXPECT_DOUBLE_EQ(c.lookahead_m, 4.0);
+  EXPECT_DOUBLE_EQ(c.los_lookahead_m, 8.0);
+  EXPECT_EQ(c.guidance, Guidance::kVelocityVector);
   EXPECT_DOUBLE_EQ(c.heading_kp, 2.0);
   EXPECT_DOUBLE_EQ(c.heading_kd, 0.8);
   EXPECT_DOUBLE_EQ(c.speed_kp, 0.8);
