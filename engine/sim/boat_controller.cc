@@ -42,21 +42,30 @@ constexpr double kArriveGain_ps = 0.35;  // speed per m of distance when arrivin
 constexpr double kArriveMinSpeed_mps = 0.4;
 constexpr double kArriveTurn_rad = 1.0;  // a last point this far off the course: turn slowly
 // Station keeping: engage at radius - hysteresis; release within kStationOffFraction of the
-// radius with the bow into the current; hold with the bow into the drift.
+// radius with the bow into the current. Motors on, the bow points along the wanted velocity
+// through the water (towards the point, less the drift), kept within a cone round upstream near
+// the point; a bow far off it is first turned on the spot.
 constexpr double kStationOffFraction = 0.4;
 constexpr double kDriftFilter_s = 3.0;        // low-pass of the drift velocity, motors off
 constexpr double kDriftSettle_s = 5.0;        // wait this long after the motors stop
-constexpr double kDriftLearn_s = 15.0;        // coast this long near the point to learn the drift
+constexpr double kDriftLearn_s = 15.0;        // coast this long first to learn the drift
 constexpr double kMinDrift_mps = 0.05;        // below this there is no current to hold against
-constexpr double kHoldPositionGain_ps = 0.3;  // wanted speed towards the point per m
-constexpr double kHoldMaxSpeed_mps = 0.8;
-constexpr double kHoldReturnSpeed_mps = 0.8;  // speed limit coming back from far away
-constexpr double kHoldMaxOffset_rad = 0.15;   // largest bow angle off the current
-constexpr double kHoldMaxVector_rad =
-    0.15;                                   // servo limit: a hard-over fan shoves the hull sideways
-constexpr double kHoldIdleAngle_rad = 1.9;  // wanted motion this far off upstream: let it drift
+constexpr double kHoldPositionGain_ps = 0.3;  // wanted ground speed towards the point per m
+constexpr double kHoldMaxSpeed_mps = 0.8;     // ... at most
+constexpr double kHoldVelocityKp = 0.5;       // share of the ground-velocity error in the thrust
+constexpr double kHoldNearCone_rad = 0.35;    // bow offset from upstream allowed at the point
+constexpr double kHoldFarCone_rad = 1.2;      // ... and from kHoldFarRadii radii out
+constexpr double kHoldFarRadii = 3.0;
+constexpr double kHoldNewLine_rad = 1.9;    // still water: point this far off the line, a new line
+constexpr double kHoldMaxVector_rad = 0.7;  // servo limit while holding
+constexpr double kHoldTurnFan = 0.3;        // fan fraction kept for turning the bow
+constexpr double kHoldTurnFullError_rad = 0.5;  // ... reached at this heading error
+constexpr double kHoldTurnEnter_rad = 0.9;      // bow this far off the wanted heading: turn first
+constexpr double kHoldTurnExit_rad = 0.25;
+constexpr double kHoldTurnBurst = 0.35;       // fan fraction of a turn on the spot
+constexpr double kHoldTurnCoast_s = 1.6;      // yaw rate x this: what the bow turns on by itself
 constexpr double kReleaseHeading_rad = 0.15;  // release only with the bow this close to upstream
-constexpr double kHoldTurnFirst_rad = 0.8;    // bow this far off upstream: drift, do not turn
+constexpr double kReleaseSlide_mps = 0.03;    // ... and sliding across the current slower than this
 
 double sgn(double v) {
   return v < 0.0 ? -1.0 : 1.0;
@@ -123,6 +132,8 @@ void BoatController::begin(ControlMode m) {
   pivot_side_ = 0.0;
   drift_mps_ = Vec2::Zero();
   released_s_ = 0.0;
+  hold_reference_rad_ = 0.0;
+  drift_learned_ = false;
 }
 
 void BoatController::follow_path(std::vector<Vec2> waypoints, std::optional<double> speed_mps,
@@ -367,16 +378,20 @@ physics::ActuatorCommand BoatController::update(const physics::BoatKinematics& k
           const Vec2 v = k.velocity_world_mps.head<2>();
           drift_mps_ += std::min(1.0, dt_s / kDriftFilter_s) * (v - drift_mps_);
         }
+        drift_learned_ = drift_learned_ || released_s_ >= kDriftLearn_s;
       }
-      // Close to the point with no drift estimate yet: coast and learn the current first (a turn
-      // this close would only skid the hull around the point).
-      const bool learning =
-          drift_mps_.norm() <= kMinDrift_mps && released_s_ < kDriftLearn_s && d <= radius_m_;
-      if (!station_on_ && d > on_at && !learning) {
+      // First coast and learn the current, wherever the boat is: which way the bow must face to
+      // hold depends on it. A boat inside the radius, drifting out with its bow into the current,
+      // goes on with what it has learnt so far; lying across the current it waits: its sway
+      // takes some 12 s to pick up the current, so a young estimate points the wrong way.
+      const bool known = drift_learned_ ||
+                         (d <= radius_m_ && drift_mps_.norm() > kMinDrift_mps && bow_into_drift(k));
+      if (!station_on_ && d > on_at && known) {
         station_on_ = true;
         speed_integral_ = 0.0;
         velocity_integral_ = Vec2::Zero();
-        segment_start_ = pos;
+        pivot_side_ = 0.0;
+        hold_reference_rad_ = std::atan2(target_.y() - pos.y(), target_.x() - pos.x());
         events.push_back({ControlEventKind::kStationEngaged, 0});
       } else if (station_on_ && ((d < kStationOffFraction * radius_m_ && bow_into_drift(k)) ||
                                  (d < on_at && drift_mps_.norm() <= kMinDrift_mps))) {
@@ -387,7 +402,7 @@ physics::ActuatorCommand BoatController::update(const physics::BoatKinematics& k
         events.push_back({ControlEventKind::kStationReleased, 0});
       }
       if (!station_on_) return {};
-      return hold(k, dt_s);
+      return hold(k);
     }
   }
   return {};
@@ -411,39 +426,105 @@ bool BoatController::bow_into_drift(const physics::BoatKinematics& k) const {
   // Released only with the bow into the current, so the next correction starts straight ahead.
   if (drift_mps_.norm() <= kMinDrift_mps) return true;
   const double up = std::atan2(-drift_mps_.y(), -drift_mps_.x());
-  return std::abs(wrap_angle(k.yaw_rad - up)) < kReleaseHeading_rad;
+  // ... and not sliding across it: the hull's sway dies away over some 12 s with the fan off, so a
+  // boat released while sliding sideways coasts on across the current.
+  const Vec2 across(-std::sin(up), std::cos(up));
+  const Vec2 v_water = k.velocity_world_mps.head<2>() - drift_mps_;
+  return std::abs(wrap_angle(k.yaw_rad - up)) < kReleaseHeading_rad &&
+         std::abs(v_water.dot(across)) < kReleaseSlide_mps;
 }
 
-physics::ActuatorCommand BoatController::hold(const physics::BoatKinematics& k, double dt_s) {
-  // Far from the point, or with no current to hold against: come back along a fixed line, slowing
-  // down on arrival, as a go-to does. Close to it, hold with the bow into the drift (the current),
-  // small heading offsets and the fan speed: the way a boat holds station without skidding around.
+physics::ActuatorCommand BoatController::hold(const physics::BoatKinematics& k) {
+  // Velocity-vector station keeping. The wanted ground velocity is towards the point; the thrust
+  // -- the bow -- points along the water velocity that gives it: v_des - drift, plus a share of
+  // the ground-velocity error (which also takes out what the drift estimate misses). Near the
+  // point the bow is kept within a cone round upstream (a ferry glide across the current, a surge
+  // against it); a point downstream is left to the current with the bow upstream. Farther out
+  // the cone widens. A bow far off the wanted heading is turned on the spot first
+  // (turn_on_the_spot()): turned under way the hull skids round a loop wider than the radius.
   const Vec2 pos = k.position_m.head<2>();
   const Vec2 to_target = target_ - pos;
   const double d = to_target.norm();
-  if (drift_mps_.norm() <= kMinDrift_mps || d > radius_m_) {
-    const double speed = arrival_speed(k, target_, std::min(speed_mps_, kHoldReturnSpeed_mps));
-    return steer(k, segment_start_, target_, speed, dt_s);
-  }
-  // Wanted ground velocity towards the point; through the water that is v_des - current.
-  const Vec2 upstream = -drift_mps_.normalized();
   Vec2 v_des = kHoldPositionGain_ps * to_target;
   if (v_des.norm() > kHoldMaxSpeed_mps) v_des *= kHoldMaxSpeed_mps / v_des.norm();
-  const Vec2 v_water = v_des - drift_mps_;
-  const double up = std::atan2(upstream.y(), upstream.x());
-  const double off = wrap_angle(std::atan2(v_water.y(), v_water.x()) - up);
-  if (std::abs(off) > kHoldIdleAngle_rad) return {};  // the current brings it back: motors idle
-  const double heading_d = up + std::clamp(off, -kHoldMaxOffset_rad, kHoldMaxOffset_rad);
-  // Only the part of the wanted water velocity along the bow: surging upstream when the point
-  // is abeam would just carry the boat past it.
+  const bool current = drift_mps_.norm() > kMinDrift_mps;
+  const Vec2 drift = current ? drift_mps_ : Vec2::Zero();
+  const Vec2 v_ground = k.velocity_world_mps.head<2>();
+  const Vec2 push = v_des - drift + kHoldVelocityKp * (v_des - v_ground);
+  if (push.norm() < 1e-6) return {};
+  const double along = std::atan2(push.y(), push.x());
+  // The cone's axis: upstream; in still water the bearing of the point when the motors came on.
+  double& axis = hold_reference_rad_;
+  if (current) axis = std::atan2(-drift.y(), -drift.x());
+  double off = wrap_angle(along - axis);
+  const double share = std::clamp((d / radius_m_ - 1.0) / (kHoldFarRadii - 1.0), 0.0, 1.0);
+  const double cone = kHoldNearCone_rad + share * (kHoldFarCone_rad - kHoldNearCone_rad);
+  if (!current && std::abs(off) > kHoldNewLine_rad) {
+    axis = along;  // still water, the point passed: come back along a new line
+    off = 0.0;
+  }
+  // Nothing of the wanted water velocity along the cone (the point is downstream): drift with the
+  // bow upstream, ready for the next correction.
+  const double edge = std::clamp(off, -cone, cone);
+  const double heading_d = std::cos(off - edge) > 0.0 ? axis + edge : axis;
+  const double err = wrap_angle(heading_d - k.yaw_rad);
+  if (pivot_side_ != 0.0) {
+    if (std::abs(err) <= kHoldTurnExit_rad) pivot_side_ = 0.0;
+  } else if (std::abs(err) > kHoldTurnEnter_rad) {
+    pivot_side_ = sgn(err);
+  }
+  if (pivot_side_ != 0.0) return turn_on_the_spot(k, heading_d);
+  // Thrust for the wanted water speed along the bow (the damping law), no more: surging upstream
+  // when the point is abeam would just carry the boat past it.
   const Vec2 bow(std::cos(heading_d), std::sin(heading_d));
-  const double speed = std::clamp(v_water.dot(bow), 0.0, std::min(1.0, speed_mps_));
-  // With the bow far from upstream, turning it round here would drive the hull round a loop
-  // wider than the radius: let the boat drift instead; beyond the radius it comes back along a
-  // line, against the drift, and so arrives with its bow upstream.
-  if (std::abs(wrap_angle(heading_d - k.yaw_rad)) > kHoldTurnFirst_rad) return {};
-  // Gentle vectoring while holding: a hard-over fan pushes the hull sideways as it turns it.
-  return actuate(k, heading_d, speed, dt_s, kHoldMaxVector_rad);
+  const double s = std::clamp(push.dot(bow), 0.0, speed_mps_);
+  const model::Fan& fan = model_.actuators.fans.front();
+  const bool twin = model_.actuators.layout == model::ActuatorLayout::kDifferential;
+  const double thrust = (model_.hydro.x_u * s + model_.hydro.x_uu * s * s) / (twin ? 2.0 : 1.0);
+  double frac =
+      std::clamp(physics::fan_speed_for_thrust(fan, thrust) / fan.max_speed_rps, 0.0, 1.0);
+  // An air-boat turns with its fan: enough thrust to turn the bow when it is off.
+  frac = std::max(frac, kHoldTurnFan * std::min(1.0, std::abs(err) / kHoldTurnFullError_rad));
+  const double turn =
+      model_.control.heading_kp * err - model_.control.heading_kd * k.angular_body_radps.z();
+  physics::ActuatorCommand cmd;
+  if (!twin) {
+    cmd.fan_fraction[0] = frac;
+    cmd.vector_angle_rad =
+        sgn(fan.position_m.x()) * std::clamp(turn, -kHoldMaxVector_rad, kHoldMaxVector_rad);
+  } else {
+    const bool first_is_left = model_.actuators.fans[0].position_m.y() > 0.0;
+    const double diff = std::clamp(0.5 * turn, -1.0, 1.0) * std::max(frac, 0.3);
+    const double left = std::clamp(frac - diff, 0.0, 1.0);
+    const double right = std::clamp(frac + diff, 0.0, 1.0);
+    cmd.fan_fraction[0] = first_is_left ? left : right;
+    cmd.fan_fraction[1] = first_is_left ? right : left;
+  }
+  return cmd;
+}
+
+physics::ActuatorCommand BoatController::turn_on_the_spot(const physics::BoatKinematics& k,
+                                                          double heading_d) const {
+  // As pivot(), servo hard over, but at a low fan speed and only while the bow would not coast
+  // to the wanted heading by itself: every newton-second of side thrust slides the hull about
+  // 1/Y_v metres, so the turn that moves the boat least is a slow one.
+  const double side = pivot_side_;
+  double err = wrap_angle(heading_d - k.yaw_rad) * side;  // still to turn, > 0 towards `side`
+  if (err < -0.5 * M_PI) err += 2.0 * M_PI;
+  const double rate = k.angular_body_radps.z() * side;
+  const bool on = err > rate * kHoldTurnCoast_s;
+  physics::ActuatorCommand cmd;
+  if (model_.actuators.layout == model::ActuatorLayout::kVectored) {
+    const model::Fan& fan = model_.actuators.fans.front();
+    cmd.fan_fraction[0] = on ? kHoldTurnBurst : 0.0;
+    cmd.vector_angle_rad = sgn(fan.position_m.x()) * side * model_.actuators.max_vector_angle_rad;
+  } else {
+    const bool first_is_left = model_.actuators.fans[0].position_m.y() > 0.0;
+    const double f = on ? kHoldTurnBurst : 0.0;
+    cmd.fan_fraction[0] = (first_is_left != (side > 0.0)) ? f : 0.0;
+    cmd.fan_fraction[1] = (first_is_left != (side > 0.0)) ? 0.0 : f;
+  }
+  return cmd;
 }
 
 void BoatController::append_state(std::vector<double>& out) const {

@@ -89,7 +89,10 @@ class BoatController {
   physics::ActuatorCommand actuate(const physics::BoatKinematics& k, double heading_d,
                                    double speed_mps, double dt_s,
                                    double max_vector_rad = std::numeric_limits<double>::infinity());
-  physics::ActuatorCommand hold(const physics::BoatKinematics& k, double dt_s);
+  physics::ActuatorCommand hold(const physics::BoatKinematics& k);
+  // Station keeping's turn on the spot towards `heading_d`, to the side pivot_side_.
+  physics::ActuatorCommand turn_on_the_spot(const physics::BoatKinematics& k,
+                                            double heading_d) const;
   bool bow_into_drift(const physics::BoatKinematics& k) const;
   void begin(ControlMode m);
 
@@ -114,6 +117,8 @@ class BoatController {
   double pivot_side_ = 0.0;           // turning on the spot (steer()): +1 left, -1 right, 0 not
   Vec2 drift_mps_{0.0, 0.0};          // station keeping: drift velocity seen with motors off
   double released_s_ = 0.0;           // station keeping: time since the motors stopped
+  double hold_reference_rad_ = 0.0;   // station keeping: the axis of the bow's cone (hold())
+  bool drift_learned_ = false;        // station keeping: coasted long enough to know the drift
   PathTracking tracking_;
   AvoidanceInput avoidance_;  // this control step's neighbours (set by the simulation)
 };
