@@ -56,6 +56,7 @@ constexpr double kHoldVelocityKp = 0.5;       // share of the ground-velocity er
 constexpr double kHoldNearCone_rad = 0.35;    // bow offset from upstream allowed at the point
 constexpr double kHoldFarCone_rad = 1.2;      // ... and from kHoldFarRadii radii out
 constexpr double kHoldFarRadii = 3.0;
+constexpr double kHoldTransitRadii = 5.0;
 constexpr double kHoldNewLine_rad = 1.9;    // still water: point this far off the line, a new line
 constexpr double kHoldMaxVector_rad = 0.7;  // servo limit while holding
 constexpr double kHoldTurnFan = 0.3;        // fan fraction kept for turning the bow
@@ -457,8 +458,14 @@ physics::ActuatorCommand BoatController::hold(const physics::BoatKinematics& k) 
   double& axis = hold_reference_rad_;
   if (current) axis = std::atan2(-drift.y(), -drift.x());
   double off = wrap_angle(along - axis);
-  const double share = std::clamp((d / radius_m_ - 1.0) / (kHoldFarRadii - 1.0), 0.0, 1.0);
-  const double cone = kHoldNearCone_rad + share * (kHoldFarCone_rad - kHoldNearCone_rad);
+  // From kHoldTransitRadii out any heading: a point far downstream is driven to, not drifted to
+  // (in a weak current that would take minutes).
+  const double radii = d / radius_m_;
+  const double near = std::clamp((radii - 1.0) / (kHoldFarRadii - 1.0), 0.0, 1.0);
+  const double far =
+      std::clamp((radii - kHoldFarRadii) / (kHoldTransitRadii - kHoldFarRadii), 0.0, 1.0);
+  const double cone = kHoldNearCone_rad + near * (kHoldFarCone_rad - kHoldNearCone_rad) +
+                      far * (M_PI - kHoldFarCone_rad);
   if (!current && std::abs(off) > kHoldNewLine_rad) {
     axis = along;  // still water, the point passed: come back along a new line
     off = 0.0;
