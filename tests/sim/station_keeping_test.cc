@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -174,7 +175,8 @@ TEST_P(StationKeepingWind, HoldsFiveMetresFromEveryStartHeadingAndPosition) {
       s.sim.fidelity = c.fidelity;
       s.sim.dt_s = c.fidelity == Fidelity::kFull ? 1.0 / 240.0 : 1.0 / 40.0;
       s.sim.duration_s = kRun_s;
-      s.sim.seed = static_cast<std::uint64_t>(1 + h * (kBearings + 1) + k);  // other gusts each run
+      const int run = 1 + h * (kBearings + 1) + k;
+      s.sim.seed = static_cast<std::uint64_t>(run);  // other gusts each run
       Simulation sim(s, default_models(s));
       t.cells[h][k] = run_hold(sim, point, kRadius_m, kWindRadius_m);
     }
