@@ -145,7 +145,9 @@ TEST(ReachAndStationChecks, FailWithTheDistanceSeen) {
                "  station_within_m:\n"
                "    - {boat: alpha, radius_m: 0.01, during: [30, 200]}\n"
                "    - {boat: bravo, radius_m: 8, during: [0, 100]}\n"
-               "    - {boat: bravo, radius_m: 8, during: [150, 500], point: [100, 150]}\n");
+               "    - {boat: bravo, radius_m: 8, during: [180, 500], point: [100, 150]}\n");
+  // (The last window starts once bravo is back: from 11 m off at 120 s its station keeping
+  // first coasts 15 s to learn the drift, docs/physics.md, and is within 8 m at about 175 s.)
   const auto all = messages(r);
   EXPECT_NE(matching(all, "reaches: bravo did not come within 3 m of dock by t=50 s \\(closest: " +
                               kD + " m at t=" + kT + " s\\)"),
@@ -162,7 +164,7 @@ TEST(ReachAndStationChecks, FailWithTheDistanceSeen) {
       << all_text(all);
   EXPECT_NE(matching(all,
                      "station_within_m: the run ended at t=200.00 s, before the window "
-                     "\\[150, 500\\] s ended"),
+                     "\\[180, 500\\] s ended"),
             "")
       << all_text(all);
 }

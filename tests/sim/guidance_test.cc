@@ -38,8 +38,9 @@ Followed follow(world::ScenarioSpec s, std::vector<Vec2> path, double limit_s) {
   const auto limit = static_cast<Tick>(limit_s / sim.dt_s());
   while (!f.completed && sim.tick() < limit) {
     sim.step();
-    for (const SimEvent& e : sim.last_events())
+    for (const SimEvent& e : sim.last_events()) {
       f.completed |= e.kind == SimEventKind::kPathCompleted;
+    }
   }
   f.seconds = sim.time_s();
   f.totals = sim.controller(0).tracking();
