@@ -124,7 +124,7 @@ TEST(MissionModels, StandardDangerousAreaResumesWhenAtMostOneBoatIsInside) {
   const sim::EndReason end = run.run_to_end();
   const MissionStats s = run.mission()->stats();
   // Without boat-boat avoidance alpha then orbited a waypoint on this seed until its battery was
-  // empty (a controller orbit, see DISABLED_StandardDangerousAreaVisitsEveryLocation below): the
+  // empty (a controller orbit, see StandardDangerousAreaVisitsEveryLocation below): the
   // run ended stranded with 7 of 9 visited. With avoidance (docs/physics.md, "Collision
   // avoidance", on by default) the boats meet differently and the plan completes at 207 s.
   // (Seeds 1 and 2 complete but restart once with 2 boats inside: not analysed, notes/tables.md.)
@@ -179,12 +179,13 @@ TEST(MissionModels, BoatsWaitingAfterAnAbortHoldStation) {
   EXPECT_LT(worst_drift_m, 15.0) << "a waiting boat drifted " << worst_drift_m << " m";
 }
 
-// Known bug (notes/tables.md): on strait_danger_standard's own seed 5, alpha orbits its waypoint
-// (219, 30) at ~2 m/s and 4-5 m radius, never within the 3 m arrival radius, from 135 s until its
-// battery is empty at 1045 s: a path-controller orbit (the boat-control issue), so 7 of the 9
-// locations are visited. (The run used to report plan_completed then; it now ends `stranded`.)
-// Enable this test when the controller closes on such a waypoint.
-TEST(MissionModels, DISABLED_StandardDangerousAreaVisitsEveryLocation) {
+// Once a known bug (notes/tables.md): on strait_danger_standard's own seed 5, alpha orbited its
+// waypoint (219, 30) at ~2 m/s and 4-5 m radius, never within the 3 m arrival radius, until its
+// battery was empty, so 7 of the 9 locations were visited. With boat-boat avoidance the boats
+// meet differently and every location is visited with either path follower (plan completed at
+// 222 s with velocity_vector, 188 s with pivot_turns); the orbit itself is what pivot_turns'
+// point-inside-the-turning-circle rule addresses (tests/sim/guidance_test.cc).
+TEST(MissionModels, StandardDangerousAreaVisitsEveryLocation) {
   ScenarioRun run(data_path("strait_danger_standard.yaml"));
   run.run_to_end();
   const MissionStats s = run.mission()->stats();
