@@ -7,9 +7,10 @@
 namespace flotilla::sim {
 namespace {
 
-// Path guidance: line of sight along the leg, then the bow along the wanted ground velocity
-// corrected by the velocity error and its bounded integral.
-constexpr double kAimAtPointFraction = 0.5;       // aim at the leg's end within this x lookahead
+// Path guidance, both followers: the bow along the wanted ground velocity corrected by the
+// velocity error and its bounded integral. pivot_turns: the course by line of sight along the leg.
+// pivot_turns: the course is towards the leg's end within this fraction of the lookahead.
+constexpr double kAimAtPointFraction = 0.5;
 constexpr double kVelocityKp = 0.7;               // ground-velocity error gain of the guidance
 constexpr double kMaxCorrection_rad = 0.9;        // largest bow offset from the wanted course
 constexpr double kFullCorrectionSpeed_mps = 1.2;  // below this the offset limit shrinks
@@ -23,7 +24,8 @@ constexpr double kCornerDecel_ps =
     0.35;  // the cap rises by this per m before the acceptance circle
 // Pivot turns: entered at a heading error above kPivotEnter_rad or with the point inside the
 // turning circle, left below kPivotExit_rad. Servo hard over, the fan in full-thrust bursts while
-// the surge speed is low and the yaw rate below what brings the bow to rest on the heading.
+// the surge and the whole speed are low and the yaw rate below what brings the bow to rest on the
+// heading.
 constexpr double kTurnRadius_m = 4.0;  // the default hull's steady turn (docs/physics.md)
 constexpr double kPivotEnter_rad = 1.0;
 constexpr double kPivotExit_rad = 0.25;
