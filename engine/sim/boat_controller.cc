@@ -304,28 +304,64 @@ physics::ActuatorCommand BoatController::pivot(const physics::BoatKinematics& k,
                                                double heading_d) const {
   // The side is kept for the whole turn: a wanted heading that moves through the stern would
   // otherwise turn the bow back and forth.
-  const double side = pivot_side_;
-  double err = wrap_angle(heading_d - k.yaw_rad) * side;  // still to turn, > 0 towards `side`
-  if (err < -0.5 * M_PI) err += 2.0 * M_PI;
-  const double rate = k.angular_body_radps.z() * side;  // towards the wanted heading > 0
+  const double err = turn_to_go(k, heading_d);
+  const double rate = k.angular_body_radps.z() * pivot_side_;  // towards the wanted heading > 0
   const double wanted =
       std::min(kPivotMaxRate_radps, std::sqrt(2.0 * kPivotDecel_radps2 * std::max(0.0, err)));
   // Thrust only once the hull has nearly stopped, sideways too: a fan turning a boat that still
   // has way on -- or that its own side force has set sliding -- slews it round a wide arc.
   const bool burst = rate < wanted && k.velocity_body_mps.x() < kPivotMaxSurge_mps &&
                      k.velocity_body_mps.head<2>().norm() < kPivotMaxSpeed_mps;
+  return hard_over(burst ? 1.0 : 0.0);
+}
+
+double BoatController::turn_to_go(const physics::BoatKinematics& k, double heading_d) const {
+  double err = wrap_angle(heading_d - k.yaw_rad) * pivot_side_;
+  if (err < -0.5 * M_PI) err += 2.0 * M_PI;
+  return err;
+}
+
+physics::ActuatorCommand BoatController::hard_over(double fraction) const {
   physics::ActuatorCommand cmd;
   if (model_.actuators.layout == model::ActuatorLayout::kVectored) {
     const model::Fan& fan = model_.actuators.fans.front();
-    cmd.fan_fraction[0] = burst ? 1.0 : 0.0;
-    cmd.vector_angle_rad = sgn(fan.position_m.x()) * side * model_.actuators.max_vector_angle_rad;
+    cmd.fan_fraction[0] = fraction;
+    cmd.vector_angle_rad =
+        sgn(fan.position_m.x()) * pivot_side_ * model_.actuators.max_vector_angle_rad;
   } else {
     // Only the fan on the outside of the turn: the right fan (negative y) turns the boat left.
     const bool first_is_left = model_.actuators.fans[0].position_m.y() > 0.0;
-    const bool left_turn = side > 0.0;
-    const double on = burst ? 1.0 : 0.0;
-    cmd.fan_fraction[0] = (first_is_left != left_turn) ? on : 0.0;
-    cmd.fan_fraction[1] = (first_is_left != left_turn) ? 0.0 : on;
+    const bool left_turn = pivot_side_ > 0.0;
+    cmd.fan_fraction[0] = (first_is_left != left_turn) ? fraction : 0.0;
+    cmd.fan_fraction[1] = (first_is_left != left_turn) ? 0.0 : fraction;
+  }
+  return cmd;
+}
+
+double BoatController::steady_fan_fraction(double speed_mps) const {
+  const model::Fan& fan = model_.actuators.fans.front();
+  const double n_fans = model_.actuators.layout == model::ActuatorLayout::kDifferential ? 2.0 : 1.0;
+  const double thrust = model_.hydro.x_u * speed_mps + model_.hydro.x_uu * speed_mps * speed_mps;
+  return physics::fan_speed_for_thrust(fan, thrust / n_fans) / fan.max_speed_rps;
+}
+
+physics::ActuatorCommand BoatController::fan_command(double frac, double turn,
+                                                     double max_vector_rad) const {
+  physics::ActuatorCommand cmd;
+  if (model_.actuators.layout == model::ActuatorLayout::kVectored) {
+    // Yaw moment of a fan at x_f: x_f T sin(delta): the servo angle's sign follows the fan's side.
+    const model::Fan& fan = model_.actuators.fans.front();
+    cmd.fan_fraction[0] = frac;
+    cmd.vector_angle_rad =
+        sgn(fan.position_m.x()) * std::clamp(turn, -max_vector_rad, max_vector_rad);
+  } else {
+    // Right fan (negative y) stronger turns left.
+    const bool first_is_left = model_.actuators.fans[0].position_m.y() > 0.0;
+    const double diff = std::clamp(0.5 * turn, -1.0, 1.0) * std::max(frac, 0.3);
+    const double left = std::clamp(frac - diff, 0.0, 1.0);
+    const double right = std::clamp(frac + diff, 0.0, 1.0);
+    cmd.fan_fraction[0] = first_is_left ? left : right;
+    cmd.fan_fraction[1] = first_is_left ? right : left;
   }
   return cmd;
 }
@@ -355,33 +391,14 @@ physics::ActuatorCommand BoatController::actuate(const physics::BoatKinematics& 
   // Speed: slow down for large heading errors and near the end of a goto.
   // Turn first, then go: the hull skids wide in fast turns.
   double u_d = speed_mps * std::max(kMinTurnSpeedFactor, std::cos(std::clamp(err, -1.5, 1.5)));
-  const model::Fan& fan = model_.actuators.fans.front();
-  const double n_fans = model_.actuators.layout == model::ActuatorLayout::kDifferential ? 2.0 : 1.0;
-  const double thrust_ff = model_.hydro.x_u * u_d + model_.hydro.x_uu * u_d * u_d;
-  const double frac_ff = physics::fan_speed_for_thrust(fan, thrust_ff / n_fans) / fan.max_speed_rps;
+  const double frac_ff = steady_fan_fraction(u_d);
   const double speed_err = u_d - k.velocity_body_mps.x();
   speed_integral_ = std::clamp(speed_integral_ + kSpeedKi * speed_err * dt_s, -kSpeedIntegralLimit,
                                kSpeedIntegralLimit);
   double frac = std::clamp(frac_ff + c.speed_kp * speed_err + speed_integral_, 0.0, 1.0);
   // An air-boat turns with its fan: keep enough thrust to turn when the heading is far off.
   frac = std::max(frac, kTurnFanFraction * std::min(1.0, std::abs(err) / kTurnFullError_rad));
-
-  physics::ActuatorCommand cmd;
-  if (model_.actuators.layout == model::ActuatorLayout::kVectored) {
-    // Yaw moment of a fan at x_f: x_f T sin(delta): the servo angle's sign follows the fan's side.
-    cmd.fan_fraction[0] = frac;
-    cmd.vector_angle_rad =
-        sgn(fan.position_m.x()) * std::clamp(turn, -max_vector_rad, max_vector_rad);
-  } else {
-    // Right fan (negative y) stronger turns left.
-    const bool first_is_left = model_.actuators.fans[0].position_m.y() > 0.0;
-    const double diff = std::clamp(0.5 * turn, -1.0, 1.0) * std::max(frac, 0.3);
-    const double left = std::clamp(frac - diff, 0.0, 1.0);
-    const double right = std::clamp(frac + diff, 0.0, 1.0);
-    cmd.fan_fraction[0] = first_is_left ? left : right;
-    cmd.fan_fraction[1] = first_is_left ? right : left;
-  }
-  return cmd;
+  return fan_command(frac, turn, max_vector_rad);
 }
 
 physics::ActuatorCommand BoatController::update(const physics::BoatKinematics& k, double dt_s,
@@ -544,29 +561,12 @@ physics::ActuatorCommand BoatController::hold(const physics::BoatKinematics& k) 
   // when the point is abeam would just carry the boat past it.
   const Vec2 bow(std::cos(heading_d), std::sin(heading_d));
   const double s = std::clamp(push.dot(bow), 0.0, speed_mps_);
-  const model::Fan& fan = model_.actuators.fans.front();
-  const bool twin = model_.actuators.layout == model::ActuatorLayout::kDifferential;
-  const double thrust = (model_.hydro.x_u * s + model_.hydro.x_uu * s * s) / (twin ? 2.0 : 1.0);
-  double frac =
-      std::clamp(physics::fan_speed_for_thrust(fan, thrust) / fan.max_speed_rps, 0.0, 1.0);
+  double frac = std::clamp(steady_fan_fraction(s), 0.0, 1.0);
   // An air-boat turns with its fan: enough thrust to turn the bow when it is off.
   frac = std::max(frac, kHoldTurnFan * std::min(1.0, std::abs(err) / kHoldTurnFullError_rad));
   const double turn =
       model_.control.heading_kp * err - model_.control.heading_kd * k.angular_body_radps.z();
-  physics::ActuatorCommand cmd;
-  if (!twin) {
-    cmd.fan_fraction[0] = frac;
-    cmd.vector_angle_rad =
-        sgn(fan.position_m.x()) * std::clamp(turn, -kHoldMaxVector_rad, kHoldMaxVector_rad);
-  } else {
-    const bool first_is_left = model_.actuators.fans[0].position_m.y() > 0.0;
-    const double diff = std::clamp(0.5 * turn, -1.0, 1.0) * std::max(frac, 0.3);
-    const double left = std::clamp(frac - diff, 0.0, 1.0);
-    const double right = std::clamp(frac + diff, 0.0, 1.0);
-    cmd.fan_fraction[0] = first_is_left ? left : right;
-    cmd.fan_fraction[1] = first_is_left ? right : left;
-  }
-  return cmd;
+  return fan_command(frac, turn, kHoldMaxVector_rad);
 }
 
 physics::ActuatorCommand BoatController::turn_on_the_spot(const physics::BoatKinematics& k,
@@ -574,23 +574,8 @@ physics::ActuatorCommand BoatController::turn_on_the_spot(const physics::BoatKin
   // As pivot(), servo hard over, but at a low fan speed and only while the bow would not coast
   // to the wanted heading by itself: every newton-second of side thrust slides the hull about
   // 1/Y_v metres, so the turn that moves the boat least is a slow one.
-  const double side = pivot_side_;
-  double err = wrap_angle(heading_d - k.yaw_rad) * side;  // still to turn, > 0 towards `side`
-  if (err < -0.5 * M_PI) err += 2.0 * M_PI;
-  const double rate = k.angular_body_radps.z() * side;
-  const bool on = err > rate * kHoldTurnCoast_s;
-  physics::ActuatorCommand cmd;
-  if (model_.actuators.layout == model::ActuatorLayout::kVectored) {
-    const model::Fan& fan = model_.actuators.fans.front();
-    cmd.fan_fraction[0] = on ? kHoldTurnBurst : 0.0;
-    cmd.vector_angle_rad = sgn(fan.position_m.x()) * side * model_.actuators.max_vector_angle_rad;
-  } else {
-    const bool first_is_left = model_.actuators.fans[0].position_m.y() > 0.0;
-    const double f = on ? kHoldTurnBurst : 0.0;
-    cmd.fan_fraction[0] = (first_is_left != (side > 0.0)) ? f : 0.0;
-    cmd.fan_fraction[1] = (first_is_left != (side > 0.0)) ? 0.0 : f;
-  }
-  return cmd;
+  const double rate = k.angular_body_radps.z() * pivot_side_;
+  return hard_over(turn_to_go(k, heading_d) > rate * kHoldTurnCoast_s ? kHoldTurnBurst : 0.0);
 }
 
 void BoatController::append_state(std::vector<double>& out) const {

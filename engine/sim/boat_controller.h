@@ -89,6 +89,16 @@ class BoatController {
                                              const Vec2& to, double speed_mps, double dt_s);
   // Turning nearly on the spot towards `heading_d` (see steer()).
   physics::ActuatorCommand pivot(const physics::BoatKinematics& k, double heading_d) const;
+  // Of a turn on the spot towards pivot_side_: the angle still to turn to `heading_d` (> 0
+  // towards the side; an error just past the stern counts as a turn on round), and the command
+  // with the servo hard over (or only the outer fan) at `fraction`.
+  double turn_to_go(const physics::BoatKinematics& k, double heading_d) const;
+  physics::ActuatorCommand hard_over(double fraction) const;
+  // The fan fraction whose thrust balances the hull's surge damping at `speed_mps`.
+  double steady_fan_fraction(double speed_mps) const;
+  // A fan fraction and a turn demand (heading PD) as the layout's command: the servo angle,
+  // limited to `max_vector_rad`, or the split between the two fans.
+  physics::ActuatorCommand fan_command(double frac, double turn, double max_vector_rad) const;
   // The speed cap before waypoint `next_`: lower the sharper the turn the next leg needs.
   double corner_speed(const Vec2& pos, double speed_mps) const;
   // Heading PD and speed control for a wanted heading and surge speed; `max_vector_rad` limits the
