@@ -284,18 +284,7 @@ physics::ActuatorCommand BoatController::steer_pivot_turns(const physics::BoatKi
   const bool inside_circle =
       bearing > kMinBearing_rad &&
       to_point.norm() < 2.0 * kTurnRadius_m * std::sin(std::min(bearing, 0.5 * M_PI));
-  if (pivot_side_ != 0.0) {
-    const double towards_side = err * pivot_side_;
-    if (std::abs(err) <= kPivotExit_rad) {
-      pivot_side_ = 0.0;
-    } else if (towards_side < 0.0 && towards_side > -0.5 * M_PI) {
-      // Overshot, or the wanted heading moved to the other side (not through the stern): turn
-      // back. Kept, the side would leave the boat at rest with no wish to turn.
-      pivot_side_ = -pivot_side_;
-    }
-  } else if (std::abs(err) > kPivotEnter_rad || inside_circle) {
-    pivot_side_ = sgn(err);
-  }
+  update_turn_side(err, std::abs(err) > kPivotEnter_rad || inside_circle, kPivotExit_rad);
   if (pivot_side_ != 0.0) return pivot(k, heading_d);
   return actuate(k, heading_d, speed_mps, dt_s);
 }
@@ -313,6 +302,21 @@ physics::ActuatorCommand BoatController::pivot(const physics::BoatKinematics& k,
   const bool burst = rate < wanted && k.velocity_body_mps.x() < kPivotMaxSurge_mps &&
                      k.velocity_body_mps.head<2>().norm() < kPivotMaxSpeed_mps;
   return hard_over(burst ? 1.0 : 0.0);
+}
+
+void BoatController::update_turn_side(double err, bool start, double exit_rad) {
+  if (pivot_side_ == 0.0) {
+    if (start) pivot_side_ = sgn(err);
+    return;
+  }
+  const double towards_side = err * pivot_side_;
+  if (std::abs(err) <= exit_rad) {
+    pivot_side_ = 0.0;
+  } else if (towards_side < 0.0 && towards_side > -0.5 * M_PI) {
+    // Overshot, or the wanted heading moved to the other side (not through the stern): turn
+    // back. Kept, the side would leave the boat at rest with no wish to turn.
+    pivot_side_ = -pivot_side_;
+  }
 }
 
 double BoatController::turn_to_go(const physics::BoatKinematics& k, double heading_d) const {
@@ -551,11 +555,7 @@ physics::ActuatorCommand BoatController::hold(const physics::BoatKinematics& k) 
   const double edge = std::clamp(off, -cone, cone);
   const double heading_d = std::cos(off - edge) > 0.0 ? axis + edge : axis;
   const double err = wrap_angle(heading_d - k.yaw_rad);
-  if (pivot_side_ != 0.0) {
-    if (std::abs(err) <= kHoldTurnExit_rad) pivot_side_ = 0.0;
-  } else if (std::abs(err) > kHoldTurnEnter_rad) {
-    pivot_side_ = sgn(err);
-  }
+  update_turn_side(err, std::abs(err) > kHoldTurnEnter_rad, kHoldTurnExit_rad);
   if (pivot_side_ != 0.0) return turn_on_the_spot(k, heading_d);
   // Thrust for the wanted water speed along the bow (the damping law), no more: surging upstream
   // when the point is abeam would just carry the boat past it.

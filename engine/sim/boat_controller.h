@@ -93,6 +93,10 @@ class BoatController {
   // towards the side; an error just past the stern counts as a turn on round), and the command
   // with the servo hard over (or only the outer fan) at `fraction`.
   double turn_to_go(const physics::BoatKinematics& k, double heading_d) const;
+  // The side of a turn on the spot, for the heading error `err`: chosen when `start`, kept while
+  // the wanted heading passes through the stern, reversed when the bow overshoots, cleared within
+  // `exit_rad` (pivot() and the station turn both).
+  void update_turn_side(double err, bool start, double exit_rad);
   physics::ActuatorCommand hard_over(double fraction) const;
   // The fan fraction whose thrust balances the hull's surge damping at `speed_mps`.
   double steady_fan_fraction(double speed_mps) const;
