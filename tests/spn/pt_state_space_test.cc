@@ -312,15 +312,26 @@ NaiveResult naive_search(const PtNet& net) {
   return r;
 }
 
-TEST(PtAnalysis, AgreesWithAPlainSearchOnEveryShippedNet) {
-  if (!std::filesystem::is_directory(kDir)) GTEST_SKIP() << kDir << " is missing (no ../shared)";
+// Calls `check` with each net of ../shared/data/pnml (under a trace of its folder's name) and
+// returns how many there were. A net that cannot be read is a failure.
+template <typename Check>
+int for_each_shipped_net(Check check) {
   int nets = 0;
   for (const auto& entry : std::filesystem::directory_iterator(kDir)) {
     if (!entry.is_directory()) continue;
     SCOPED_TRACE(entry.path().filename().string());
     const auto text = read_file(entry.path().string() + "/model.pnml");
-    ASSERT_TRUE(text);
-    const PtNet net = parse(*text);
+    EXPECT_TRUE(text) << "cannot read model.pnml";
+    if (!text) continue;
+    check(parse(*text));
+    ++nets;
+  }
+  return nets;
+}
+
+TEST(PtAnalysis, AgreesWithAPlainSearchOnEveryShippedNet) {
+  if (!std::filesystem::is_directory(kDir)) GTEST_SKIP() << kDir << " is missing (no ../shared)";
+  const int nets = for_each_shipped_net([](const PtNet& net) {
     const NaiveResult want = naive_search(net);
     const PtAnalysis got = analyse(net);
     ASSERT_TRUE(got.complete);
@@ -333,20 +344,13 @@ TEST(PtAnalysis, AgreesWithAPlainSearchOnEveryShippedNet) {
     EXPECT_EQ(got.one_safe, want.one_safe);
     EXPECT_EQ(got.stable_marking, want.stable);
     EXPECT_TRUE(got.live_known);
-    ++nets;
-  }
+  });
   EXPECT_EQ(nets, 21);
 }
 
 TEST(PtStubborn, SameDeadlockVerdictAsTheFullSearchOnEveryShippedNet) {
   if (!std::filesystem::is_directory(kDir)) GTEST_SKIP() << kDir << " is missing (no ../shared)";
-  int nets = 0;
-  for (const auto& entry : std::filesystem::directory_iterator(kDir)) {
-    if (!entry.is_directory()) continue;
-    SCOPED_TRACE(entry.path().filename().string());
-    const auto text = read_file(entry.path().string() + "/model.pnml");
-    ASSERT_TRUE(text);
-    const PtNet net = parse(*text);
+  const int nets = for_each_shipped_net([](const PtNet& net) {
     PtSearchOptions full_options;
     full_options.liveness = false;
     const PtAnalysis full = analyse(net, full_options);
@@ -358,20 +362,13 @@ TEST(PtStubborn, SameDeadlockVerdictAsTheFullSearchOnEveryShippedNet) {
     EXPECT_TRUE(reduced.reduced);
     EXPECT_EQ(reduced.deadlock, full.deadlock);
     EXPECT_LE(reduced.states, full.states);
-    ++nets;
-  }
+  });
   EXPECT_EQ(nets, 21);
 }
 
 TEST(PtHashCompaction, FindsTheExactStatesOnEveryShippedNetAndAnswersOnlyWhatTheyProve) {
   if (!std::filesystem::is_directory(kDir)) GTEST_SKIP() << kDir << " is missing (no ../shared)";
-  int nets = 0;
-  for (const auto& entry : std::filesystem::directory_iterator(kDir)) {
-    if (!entry.is_directory()) continue;
-    SCOPED_TRACE(entry.path().filename().string());
-    const auto text = read_file(entry.path().string() + "/model.pnml");
-    ASSERT_TRUE(text);
-    const PtNet net = parse(*text);
+  const int nets = for_each_shipped_net([](const PtNet& net) {
     const PtAnalysis exact = analyse(net);
     ASSERT_TRUE(exact.complete);
     PtSearchOptions o;
@@ -395,8 +392,7 @@ TEST(PtHashCompaction, FindsTheExactStatesOnEveryShippedNetAndAnswersOnlyWhatThe
     EXPECT_EQ(got.quasi_liveness, exact.quasi_live ? PtVerdict::kTrue : PtVerdict::kUnknown);
     EXPECT_EQ(got.stable_marking, exact.stable_marking ? PtVerdict::kUnknown : PtVerdict::kFalse);
     EXPECT_EQ(got.liveness, exact.deadlock ? want.liveness : PtVerdict::kUnknown);
-    ++nets;
-  }
+  });
   EXPECT_EQ(nets, 21);
 }
 
