@@ -5,9 +5,9 @@ Runs `flotilla run [SCENARIO] --seed S --fidelity F -q --summary ... [--set K=V 
 and fidelity and prints, per fidelity: how many runs completed (the plan completed, or without a
 mission every path ended) and their median time, the per-boat distance travelled over the planned
 paths' length (path_x) and the turning done over the heading changes the paths require (turn_x)
-as median / 90th percentile / worst over every boat of every run, and the boat-boat and shore
-contacts (events, and the runs that had any); with --closest also the closest approach of two
-boat centres at the 10 Hz CSV's samples. Standard library only.
+as median / 90th percentile / worst over every boat of every run, the boat-boat and shore
+contacts (events, and the runs that had any) and the shore back-offs; with --closest also the
+closest approach of two boat centres at the 10 Hz CSV's samples. Standard library only.
 
   scripts/motion_figures.py --flotilla build/release/bin/flotilla --seeds 1-30
   scripts/motion_figures.py worlds/channel.yaml --fidelity full --set sim.avoidance=false
@@ -104,6 +104,9 @@ def report(fidelity, results):
           f"(runs {sorted(k for k, n in boat.items() if n)}), "
           f"shore {sum(shore.values())} ({sum(1 for n in shore.values() if n)} runs); "
           f"capsized boats {capsized}")
+    back_offs = {seed: s["events"].get("ShoreBackOff", 0) for seed, s in results}
+    print(f"  shore back-offs: {sum(back_offs.values())} "
+          f"(runs {sorted(k for k, n in back_offs.items() if n)})")
     closest = [s["closest_m"] for _, s in results if s["closest_m"] is not None]
     if closest:
         print(f"  closest approach of two boat centres: {min(closest):.2f} m")

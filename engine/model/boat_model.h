@@ -135,6 +135,8 @@ struct ControlParams {
   bool avoidance = true;
   double avoidance_margin_m = 1.0;         // added to the collision box's bounding circle
   double avoidance_time_horizon_s = 10.0;  // collisions further ahead are not avoided yet
+  // A hull pinned against a shore backs off with the fan reversed (engine/sim/shore_back_off.h).
+  bool shore_back_off = true;
 };
 
 struct BoatModel {

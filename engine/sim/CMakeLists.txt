@@ -6,5 +6,5 @@ flotilla_library(trace
   PRIVATE_DEPS nlohmann_json::nlohmann_json)
 flotilla_library(sim
   SOURCES battery.cc boat_controller.cc collision_avoidance.cc path_tracking.cc simulation.cc trace_writer.cc csv_writer.cc run_summary.cc
-          scenario_setup.cc
+          scenario_setup.cc shore_back_off.cc
   PUBLIC_DEPS nlohmann_json::nlohmann_json)

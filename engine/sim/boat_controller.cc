@@ -117,12 +117,14 @@ const char* to_string(ControlEventKind k) {
       return "StationKeepEngaged";
     case ControlEventKind::kStationReleased:
       return "StationKeepReleased";
+    case ControlEventKind::kShoreBackOff:
+      return "ShoreBackOff";
   }
   return "Control";
 }
 
 BoatController::BoatController(const model::BoatModel& model)
-    : model_{model.control, model.actuators, model.hydro} {}
+    : model_{model.control, model.actuators, model.hydro, footprint_of(model)} {}
 
 void BoatController::begin(ControlMode m) {
   tracking_.end_path();
@@ -138,6 +140,8 @@ void BoatController::begin(ControlMode m) {
   released_s_ = 0.0;
   hold_reference_rad_ = 0.0;
   drift_learned_ = false;
+  back_off_.reset();
+  shore_turn_ = false;
 }
 
 void BoatController::follow_path(std::vector<Vec2> waypoints, std::optional<double> speed_mps,
@@ -176,6 +180,8 @@ void BoatController::stop() {
   next_ = 0;
   station_on_ = false;
   speed_integral_ = 0.0;
+  back_off_.reset();
+  shore_turn_ = false;
 }
 
 std::vector<Vec2> BoatController::remaining_path() const {
@@ -438,6 +444,9 @@ physics::ActuatorCommand BoatController::update(const physics::BoatKinematics& k
         return {};
       }
       tracking_.following(pos, k.yaw_rad, segment_start_, path_[next_]);
+      if (model_.control.shore_back_off) {
+        if (auto cmd = recover_from_shore(k, dt_s, events)) return *cmd;
+      }
       double speed = speed_mps_;
       if (mode_ == ControlMode::kGoto || next_ + 1 == path_.size()) {
         speed = arrival_speed(k, path_[next_], speed);
@@ -487,6 +496,47 @@ physics::ActuatorCommand BoatController::update(const physics::BoatKinematics& k
     }
   }
   return {};
+}
+
+std::optional<physics::ActuatorCommand> BoatController::recover_from_shore(
+    const physics::BoatKinematics& k, double dt_s, std::vector<ControlEvent>& events) {
+  const bool was_backing = back_off_.backing_off();
+  if (auto cmd = back_off_.update(k, model_.hull, shores_, model_.actuators, dt_s)) {
+    if (!was_backing) {
+      events.push_back({ControlEventKind::kShoreBackOff, 0});
+      shore_turn_ = false;  // pinned again while turning: back off first
+    }
+    return cmd;
+  }
+  if (was_backing) {
+    // Clear of the shore: the follower starts afresh, once the bow is turned on the spot towards
+    // the point (the backing off leaves it facing the shore; a turn at way would meet it again).
+    speed_integral_ = 0.0;
+    velocity_integral_ = Vec2::Zero();
+    pivot_side_ = 0.0;
+    shore_turn_ = true;
+  }
+  if (!shore_turn_) return std::nullopt;
+  const Vec2 pos = k.position_m.head<2>();
+  const Vec2 to = path_[next_] - pos;
+  const double heading_d = std::atan2(to.y(), to.x());
+  const double err = wrap_angle(heading_d - k.yaw_rad);
+  update_turn_side(err, std::abs(err) > kPivotExit_rad, kPivotExit_rad);
+  if (pivot_side_ == 0.0) {
+    shore_turn_ = false;
+    return std::nullopt;
+  }
+  // While the bow faces the shore the turn is made astern: forward thrust would drive it back on.
+  const std::optional<ShoreProximity> near =
+      nearest_shore(model_.hull, pos, k.yaw_rad, shores_, ShoreBackOff::kClear_m);
+  const Vec2 bow(std::cos(k.yaw_rad), std::sin(k.yaw_rad));
+  if (!near || bow.dot(near->away) >= 0.0) return pivot(k, heading_d);
+  const double rate = k.angular_body_radps.z() * pivot_side_;
+  const double wanted =
+      std::min(kPivotMaxRate_radps, std::sqrt(2.0 * kPivotDecel_radps2 * turn_to_go(k, heading_d)));
+  const bool burst = rate < wanted && k.velocity_body_mps.x() > -kPivotMaxSurge_mps &&
+                     k.velocity_body_mps.head<2>().norm() < kPivotMaxSpeed_mps;
+  return astern_turn_command(model_.actuators, pivot_side_, burst ? 1.0 : 0.0);
 }
 
 double BoatController::corner_speed(const Vec2& pos, double speed_mps) const {
@@ -585,6 +635,8 @@ void BoatController::append_state(std::vector<double>& out) const {
                          station_on_ ? 1.0 : 0.0});
   if (model_.control.guidance == model::Guidance::kPivotTurns) out.push_back(pivot_side_);
   tracking_.append_state(out);
+  back_off_.append_state(out);
+  if (shore_turn_) out.insert(out.end(), {1.0, pivot_side_});
 }
 
 }  // namespace flotilla::sim

@@ -15,6 +15,7 @@
 #include "engine/physics/water_world.h"
 #include "engine/sim/collision_avoidance.h"
 #include "engine/sim/path_tracking.h"
+#include "engine/sim/shore_back_off.h"
 
 namespace flotilla::sim {
 
@@ -28,6 +29,7 @@ enum class ControlEventKind {
   kGotoReached,      // index: 1
   kStationEngaged,   // station keeping switched the motors on (drifted out)
   kStationReleased,  // ... and off again (back near the point)
+  kShoreBackOff,     // pinned against a shore: backing off (then turning towards the point)
 };
 
 struct ControlEvent {
@@ -42,6 +44,9 @@ class BoatController {
   explicit BoatController(const model::BoatModel& model);
   // The path follower, in place of the model's control.guidance (a scenario's sim.guidance).
   void set_guidance(model::Guidance g) { model_.control.guidance = g; }
+  // The world's shore segments, for backing off a shore that pins the hull (shore_back_off.h);
+  // not owned: the caller keeps them alive. Without them the boat never backs off.
+  void set_shores(std::span<const ShoreSegment> shores) { shores_ = shores; }
 
   // Follows `waypoints` in order from the current position. Speed and acceptance radius default to
   // the model's cruise speed and acceptance radius.
@@ -75,6 +80,8 @@ class BoatController {
   const Vec2& target() const { return target_; }
   // Distance and turning while following paths, against what the paths require.
   const PathTrackingTotals& tracking() const { return tracking_.totals(); }
+  // Backing off a shore that pins the hull (while following a path or going to a point).
+  bool backing_off() const { return back_off_.backing_off(); }
 
   // Every number of the controller's state, for determinism hashes.
   void append_state(std::vector<double>& out) const;
@@ -115,6 +122,11 @@ class BoatController {
   physics::ActuatorCommand turn_on_the_spot(const physics::BoatKinematics& k,
                                             double heading_d) const;
   bool bow_into_drift(const physics::BoatKinematics& k) const;
+  // Path and goto: backing off a shore that pins the hull, then turning the bow on the spot
+  // towards the point; nothing once clear and turned (the follower steers).
+  std::optional<physics::ActuatorCommand> recover_from_shore(const physics::BoatKinematics& k,
+                                                             double dt_s,
+                                                             std::vector<ControlEvent>& events);
   void begin(ControlMode m);
 
   // What the laws need of the model (not the whole model: its meshes stay with the model).
@@ -122,6 +134,7 @@ class BoatController {
     model::ControlParams control;
     model::Actuators actuators;
     model::Hydrodynamics hydro;
+    HullFootprint hull;
   };
   Params model_;
   ControlMode mode_ = ControlMode::kIdle;
@@ -142,6 +155,9 @@ class BoatController {
   bool drift_learned_ = false;        // station keeping: coasted long enough to know the drift
   PathTracking tracking_;
   AvoidanceInput avoidance_;  // this control step's neighbours (set by the simulation)
+  std::span<const ShoreSegment> shores_;
+  ShoreBackOff back_off_;
+  bool shore_turn_ = false;  // turning on the spot after backing off a shore
 };
 
 }  // namespace flotilla::sim

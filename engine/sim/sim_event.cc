@@ -7,12 +7,12 @@
 namespace flotilla::sim {
 namespace {
 
-constexpr std::array<SimEventKind, 14> kAllKinds = {
+constexpr std::array<SimEventKind, 15> kAllKinds = {
     SimEventKind::kCommand,          SimEventKind::kWaypointReached, SimEventKind::kPathCompleted,
     SimEventKind::kGotoReached,      SimEventKind::kStationEngaged,  SimEventKind::kStationReleased,
     SimEventKind::kBatteryLow,       SimEventKind::kBatteryCritical, SimEventKind::kBatteryEmpty,
     SimEventKind::kBatteryRecharged, SimEventKind::kCollisionBoat,   SimEventKind::kCollisionShore,
-    SimEventKind::kCapsized,         SimEventKind::kGrounded};
+    SimEventKind::kCapsized,         SimEventKind::kGrounded,        SimEventKind::kShoreBackOff};
 
 template <class T>
 std::size_t index_of() {
@@ -51,6 +51,8 @@ const char* to_string(SimEventKind k) {
       return "Capsized";
     case SimEventKind::kGrounded:
       return "Grounded";
+    case SimEventKind::kShoreBackOff:
+      return "ShoreBackOff";
   }
   return "Event";
 }
@@ -107,6 +109,7 @@ std::size_t payload_index_for(SimEventKind k) {
     case SimEventKind::kGrounded:
       return index_of<Grounding>();
     case SimEventKind::kCapsized:
+    case SimEventKind::kShoreBackOff:
       break;
   }
   return index_of<std::monostate>();

@@ -28,6 +28,7 @@ enum class SimEventKind {
   kCollisionShore,    // Contact: the static shape ("shore", "island:<name>", ...)
   kCapsized,          // no payload: rolled or pitched beyond the model's capsize angle
   kGrounded,          // Grounding: ran onto a shore faster than the model's aground speed
+  kShoreBackOff,      // no payload: pinned against a shore, the boat backs off (shore_back_off.h)
 };
 
 // The trace's kind names ("Command", "WaypointReached", ...; docs/trace-format.md).

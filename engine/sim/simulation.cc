@@ -35,6 +35,8 @@ SimEventKind event_kind(ControlEventKind k) {
       return SimEventKind::kStationEngaged;
     case ControlEventKind::kStationReleased:
       return SimEventKind::kStationReleased;
+    case ControlEventKind::kShoreBackOff:
+      return SimEventKind::kShoreBackOff;
   }
   return SimEventKind::kCommand;
 }
@@ -60,6 +62,7 @@ SimEventPayload control_payload(const ControlEvent& e) {
       return PathEnded{e.index};
     case ControlEventKind::kStationEngaged:
     case ControlEventKind::kStationReleased:
+    case ControlEventKind::kShoreBackOff:
       break;
   }
   return {};
@@ -121,6 +124,7 @@ Simulation::Simulation(world::ScenarioSpec scenario,
                                  spec.position_m,
                                  {},
                                  {}});
+    boats_.back().controller.set_shores(shores_);
     if (scenario_.sim.guidance) {
       boats_.back().controller.set_guidance(*scenario_.sim.guidance ==
                                                     world::PathGuidance::kPivotTurns

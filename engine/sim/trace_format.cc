@@ -387,6 +387,7 @@ std::optional<SimEvent> sim_event_from_json(const json& j, const std::vector<Tra
     case SimEventKind::kStationEngaged:
     case SimEventKind::kStationReleased:
     case SimEventKind::kCapsized:
+    case SimEventKind::kShoreBackOff:
       break;
     case SimEventKind::kBatteryLow:
     case SimEventKind::kBatteryCritical:

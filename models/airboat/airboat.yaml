@@ -72,3 +72,4 @@ control:
   avoidance: true
   avoidance_margin_m: 1.0
   avoidance_time_horizon_s: 10.0
+  shore_back_off: true  # pinned against a shore: back off with the fan reversed (docs/physics.md)

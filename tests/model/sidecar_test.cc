@@ -167,6 +167,16 @@ TEST(Sidecar, GuidanceIsAChoice) {
             "models/boat/boat.yaml:2:20: error: control.los_lookahead_m must be > 0, got 0");
 }
 
+TEST(Sidecar, ShoreBackOffIsABool) {
+  BoatModel m;
+  EXPECT_TRUE(m.control.shore_back_off);
+  EXPECT_EQ(errors("control:\n  shore_back_off: false\n", &m), "ok");
+  EXPECT_FALSE(m.control.shore_back_off);
+  EXPECT_EQ(errors("control:\n  shore_back_off: sometimes\n"),
+            "models/boat/boat.yaml:2:19: error: control.shore_back_off must be true or false, "
+            "got 'sometimes'");
+}
+
 TEST(Sidecar, TimesRatesAndChoicesAreChecked) {
   EXPECT_EQ(errors("battery:\n  interval_s: 1e300\n"),
             "models/boat/boat.yaml:2:15: error: battery.interval_s must be <= 1e+07, got 1e+300\n"

@@ -6,6 +6,7 @@
 // that speed, it only touches the shore, as before.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <optional>
 #include <string>
 
@@ -69,6 +70,7 @@ TEST(Capsize, DefaultHullStaysUprightInHardTurns) {
 struct Impact {
   int shore_contacts = 0;
   int groundings = 0;
+  int back_offs = 0;  // ShoreBackOff: pinned against the shore, it backed off
   Grounding grounding;
   double speed_before_contact_mps = 0.0;  // ground speed at the last step before the contact
   double fan_rps_end = 0.0;
@@ -91,6 +93,7 @@ Impact ram_the_shore(const model::BoatModel& m, Fidelity f) {
       if (e.kind == SimEventKind::kCollisionShore && o.shore_contacts++ == 0) {
         o.speed_before_contact_mps = speed;
       }
+      o.back_offs += e.kind == SimEventKind::kShoreBackOff;
       if (e.kind == SimEventKind::kGrounded) {
         ++o.groundings;
         o.grounding = e.as<Grounding>();
@@ -134,8 +137,11 @@ TEST_P(Aground, WithoutALimitOrWithAHigherOneTheBoatOnlyTouchesTheShore) {
     EXPECT_EQ(o.groundings, 0);
     EXPECT_FALSE(o.grounded);
     EXPECT_FALSE(o.summary_grounded);
-    EXPECT_EQ(o.mode_end, ControlMode::kGoto) << "still pressing on towards its point";
-    EXPECT_GT(o.fan_rps_end, 10.0);
+    EXPECT_EQ(o.mode_end, ControlMode::kGoto) << "still trying to reach its point";
+    // Its point lies beyond the shore: pressed against it, the boat backs off and tries again
+    // (shore_back_off.h) with its fan running, forwards or reversed, never cut.
+    EXPECT_GE(o.back_offs, 1);
+    EXPECT_GT(std::abs(o.fan_rps_end), 10.0);
   }
 }
 
