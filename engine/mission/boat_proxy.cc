@@ -67,6 +67,7 @@ std::optional<ArrivalReply> BoatProxy::follow_known(sim::Simulation& sim, int k,
   }
   std::optional<double> speed;
   if (config_.speed_mps > 0.0) speed = config_.speed_mps;
+  destination_ = waypoints.back();
   sim.follow_path(boat_.value, std::move(waypoints), speed, config_.arrival_radius_m);
   return std::nullopt;
 }
@@ -83,6 +84,7 @@ void BoatProxy::go_to(sim::Simulation& sim, const Order& order, const Vec2& poin
   origin_.assign(waypoints.size(), -1);
   std::optional<double> speed;
   if (config_.speed_mps > 0.0) speed = config_.speed_mps;
+  destination_ = waypoints.back();
   sim.follow_path(boat_.value, std::move(waypoints), speed, config_.arrival_radius_m);
 }
 
@@ -113,6 +115,15 @@ void BoatProxy::hold_here(sim::Simulation& sim) {
   }
   sim.station_keep(boat_.value, sim.kinematics(boat_.value).position_m.head<2>(),
                    config_.hold_radius_m);
+}
+
+void BoatProxy::hold_at_arrival(sim::Simulation& sim) {
+  if (lost_) return;
+  if (!destination_ || sim.battery(boat_.value).empty()) {
+    hold_here(sim);
+    return;
+  }
+  sim.station_keep(boat_.value, *destination_, config_.hold_radius_m);
 }
 
 int BoatProxy::on_waypoint_reached(int index) {

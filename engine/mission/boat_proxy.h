@@ -69,8 +69,11 @@ class BoatProxy {
                     std::optional<double> radius_m);
   // Stops following its order and holds station where it is (a waiting boat does not drift).
   void stop(sim::Simulation& sim, const Order& order);
-  // Holds station where it is without taking a new order (after an arrival, until the next order).
+  // Holds station where it is without taking a new order.
   void hold_here(sim::Simulation& sim);
+  // After an arrival, until the next order: holds station at the point it was sent to (the end of
+  // its path or goto, which the planner kept clear of the shores), not where its way carried it.
+  void hold_at_arrival(sim::Simulation& sim);
 
   // --- What the boat did (its simulation events, in order).
   // A waypoint of the followed list was reached: the location it is, if any (-1 otherwise).
@@ -111,6 +114,7 @@ class BoatProxy {
   int last_followed_ = -1;   // the known path the last path order followed (for resume)
   std::vector<int> origin_;  // per waypoint of the followed list: index in the known path, or -1
   bool lost_ = false;        // capsized or aground: out of the mission, takes no order
+  std::optional<Vec2> destination_;  // where the last path or goto order ends
 };
 
 }  // namespace flotilla::mission

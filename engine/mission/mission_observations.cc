@@ -38,9 +38,10 @@ void MissionRun::handle_sim_events() {
       }
       case sim::SimEventKind::kPathCompleted:
       case sim::SimEventKind::kGotoReached: {
-        // (Holding station here on arrival, until the next order, broke connect_station_keep's
-        // regroup (tests/mission/station_keep_test.cc); not understood yet: notes/baseline.md.)
+        // Arrived: it holds station there until its next order (the plan's reply may give one
+        // at once), instead of drifting onto a shore with its motors off.
         const std::optional<ArrivalReply> reply = m.proxy.on_arrival();
+        if (reply) m.proxy.hold_at_arrival(sim_);
         reply_arrival(reply, boat);
         break;
       }

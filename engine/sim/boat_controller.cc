@@ -161,6 +161,10 @@ void BoatController::go_to(const Vec2& point, std::optional<double> speed_mps,
 }
 
 void BoatController::station_keep(const Vec2& point, std::optional<double> radius_m) {
+  if (mode_ == ControlMode::kStationKeep && target_ == point) {
+    radius_m_ = radius_m.value_or(model_.control.station_radius_m);
+    return;
+  }
   begin(ControlMode::kStationKeep);
   path_.clear();
   target_ = point;

@@ -54,7 +54,8 @@ class BoatController {
                    std::optional<double> radius_m = {});
   void go_to(const Vec2& point, std::optional<double> speed_mps = {},
              std::optional<double> radius_m = {});
-  // Keeps the boat within `radius_m` (default: the model's station radius) of `point`.
+  // Keeps the boat within `radius_m` (default: the model's station radius) of `point`. Already
+  // holding that point, it goes on (what it learnt of the drift, its motors) with the new radius.
   void station_keep(const Vec2& point, std::optional<double> radius_m = {});
   // Motors off; a path in progress is kept (remaining_path()) so a caller can resume it.
   void stop();

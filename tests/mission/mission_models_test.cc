@@ -1,7 +1,8 @@
 // Issue 10, the standard baseline: every execution model completes the shipped lake scenario over
 // a few seeds (the full sweep is in notes/baseline.md), the standard model with a dangerous area
 // resumes when at most one boat is left inside (thesis 707), a boat that cannot reach a station is
-// a located outcome, and the boats that wait hold station instead of drifting.
+// a located outcome, and the boats that wait (after an abort, or arrived with no next order) hold
+// station instead of drifting.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -177,6 +178,35 @@ TEST(MissionModels, BoatsWaitingAfterAnAbortHoldStation) {
     }
   }
   EXPECT_LT(worst_drift_m, 15.0) << "a waiting boat drifted " << worst_drift_m << " m";
+}
+
+TEST(MissionModels, BoatsThatArrivedHoldStationUntilTheirNextOrder) {
+  // Interrupt model, seed 18: alpha's tour is done at 270 s, the run ends at 493 s. It used to stop
+  // with its motors off and drift onto the shore (27 contacts from 421 s). Now every boat with no
+  // order holds station at the point it was sent to.
+  ScenarioRun run(world_path("clv_lake.yaml"), planar(18));
+  sim::Simulation& sim = run.simulation();
+  double worst_m = 0.0;
+  double held_s = 0.0;
+  int shore_contacts = 0;
+  while (!run.finished()) {
+    run.step();
+    for (const sim::SimEvent& e : sim.last_events()) {
+      shore_contacts += e.kind == sim::SimEventKind::kCollisionShore;
+    }
+    for (int b = 0; b < sim.boat_count(); ++b) {
+      if (run.mission()->proxy(BoatIndex{b}).order().kind != OrderKind::kNone) continue;
+      ASSERT_EQ(sim.controller(b).mode(), sim::ControlMode::kStationKeep)
+          << sim.boat_name(b) << " at " << sim.time_s() << " s";
+      const Vec2 here = sim.kinematics(b).position_m.head<2>();
+      worst_m = std::max(worst_m, (here - sim.controller(b).target()).norm());
+      held_s += sim.dt_s();
+    }
+  }
+  EXPECT_GT(held_s, 200.0) << "alpha waits from 270 s to the end";
+  std::printf("  arrived boats held %.0f boat-s, worst %.1f m from their points\n", held_s, worst_m);
+  EXPECT_LT(worst_m, 15.0) << "as a waiting boat after an abort (above)";
+  EXPECT_EQ(shore_contacts, 0);
 }
 
 // Once a known bug (notes/tables.md): on strait_danger_standard's own seed 5, alpha orbited its

@@ -3,6 +3,8 @@
 // interrupt they hold around the new station point.
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include "engine/planning/assembly_points.h"
 #include "tests/mission/mission_test_util.h"
 
@@ -61,8 +63,11 @@ TEST(StationKeep, BoatsHoldTheirPointsAndMoveWithTheStation) {
   EXPECT_DOUBLE_EQ(sim.time_s(), 480.0);  // the deployment runs until the operator ends it
   EXPECT_TRUE(before.distinct);
   EXPECT_TRUE(after.distinct);
-  // Within the radius, plus what the hull drifts on while it turns back (measured: up to 0.1 m
-  // here; the default hull's turn is about 6 m across, hence the 8 m radius; docs/physics.md).
+  // Within the radius, plus what the hull drifts on while it turns back (the default hull's turn
+  // is about 6 m across, hence the 8 m radius; docs/physics.md). Measured: 6.3 m before the move,
+  // 3.8 m after (printed above).
+  std::printf("  worst distance from the points: %.2f m before the move, %.2f m after\n",
+              before.worst_m, after.worst_m);
   EXPECT_LE(before.worst_m, station.radius_m + 1.0) << "worst before the move";
   EXPECT_LE(after.worst_m, station.radius_m + 1.0) << "worst after the move";
   EXPECT_NEAR(rec.first_action("trigger_interrupt:move_station"), station.move_at_s, 0.06);
