@@ -204,7 +204,8 @@ TEST(MissionModels, BoatsThatArrivedHoldStationUntilTheirNextOrder) {
     }
   }
   EXPECT_GT(held_s, 200.0) << "alpha waits from 270 s to the end";
-  std::printf("  arrived boats held %.0f boat-s, worst %.1f m from their points\n", held_s, worst_m);
+  std::printf("  arrived boats held %.0f boat-s, worst %.1f m from their points\n", held_s,
+              worst_m);
   EXPECT_LT(worst_m, 15.0) << "as a waiting boat after an abort (above)";
   EXPECT_EQ(shore_contacts, 0);
 }
