@@ -153,17 +153,16 @@ TEST(AsternTurn, TurnsToTheSideAsked) {
 // 29 m south of it.
 
 struct Pinned {
-  const char* name;
   Vec2 position;
   double yaw_deg;
+  const char* name;
 };
 
 const Pinned kCases[] = {
-    {"BowIntoTheWall", {0.0, 28.8}, 90.0},                 // bow 0.7 m from the wall
-    {"AlongTheWallTurningTowardsIt", {0.0, 29.6}, 180.0},  // heading west, the wall to starboard:
-                                                           // the left turn south swings the
-                                                           // stern into it
-    {"AtFortyFiveDegrees", {0.0, 28.0}, 45.0},
+    {{0.0, 28.8}, 90.0, "BowIntoTheWall"},  // bow 0.7 m from the wall
+    // Heading west, the wall to starboard: the left turn south swings the stern into it.
+    {{0.0, 29.6}, 180.0, "AlongTheWallTurningTowardsIt"},
+    {{0.0, 28.0}, 45.0, "AtFortyFiveDegrees"},
 };
 
 struct Outcome {
