@@ -303,15 +303,19 @@ physics::ActuatorCommand BoatController::pivot(const physics::BoatKinematics& k,
                                                double heading_d) const {
   // The side is kept for the whole turn: a wanted heading that moves through the stern would
   // otherwise turn the bow back and forth.
+  return hard_over(pivot_burst(k, heading_d, 1.0) ? 1.0 : 0.0);
+}
+
+bool BoatController::pivot_burst(const physics::BoatKinematics& k, double heading_d,
+                                 double thrust_sign) const {
   const double err = turn_to_go(k, heading_d);
   const double rate = k.angular_body_radps.z() * pivot_side_;  // towards the wanted heading > 0
   const double wanted =
       std::min(kPivotMaxRate_radps, std::sqrt(2.0 * kPivotDecel_radps2 * std::max(0.0, err)));
   // Thrust only once the hull has nearly stopped, sideways too: a fan turning a boat that still
   // has way on -- or that its own side force has set sliding -- slews it round a wide arc.
-  const bool burst = rate < wanted && k.velocity_body_mps.x() < kPivotMaxSurge_mps &&
-                     k.velocity_body_mps.head<2>().norm() < kPivotMaxSpeed_mps;
-  return hard_over(burst ? 1.0 : 0.0);
+  return rate < wanted && thrust_sign * k.velocity_body_mps.x() < kPivotMaxSurge_mps &&
+         k.velocity_body_mps.head<2>().norm() < kPivotMaxSpeed_mps;
 }
 
 void BoatController::update_turn_side(double err, bool start, double exit_rad) {
@@ -535,12 +539,8 @@ std::optional<physics::ActuatorCommand> BoatController::recover_from_shore(
       nearest_shore(model_.hull, pos, k.yaw_rad, shores_, ShoreBackOff::kClear_m);
   const Vec2 bow(std::cos(k.yaw_rad), std::sin(k.yaw_rad));
   if (!near || bow.dot(near->away) >= 0.0) return pivot(k, heading_d);
-  const double rate = k.angular_body_radps.z() * pivot_side_;
-  const double wanted =
-      std::min(kPivotMaxRate_radps, std::sqrt(2.0 * kPivotDecel_radps2 * turn_to_go(k, heading_d)));
-  const bool burst = rate < wanted && k.velocity_body_mps.x() > -kPivotMaxSurge_mps &&
-                     k.velocity_body_mps.head<2>().norm() < kPivotMaxSpeed_mps;
-  return astern_turn_command(model_.actuators, pivot_side_, burst ? 1.0 : 0.0);
+  return astern_turn_command(model_.actuators, pivot_side_,
+                             pivot_burst(k, heading_d, -1.0) ? 1.0 : 0.0);
 }
 
 double BoatController::corner_speed(const Vec2& pos, double speed_mps) const {

@@ -97,6 +97,10 @@ class BoatController {
                                              const Vec2& to, double speed_mps, double dt_s);
   // Turning nearly on the spot towards `heading_d` (see steer()).
   physics::ActuatorCommand pivot(const physics::BoatKinematics& k, double heading_d) const;
+  // Whether a turn on the spot to `heading_d` gives a full-thrust burst now: the bow turning
+  // slower than it can still stop by, and the hull nearly at rest (its surge along the thrust,
+  // `thrust_sign` +1 forward, -1 reversed, below the pivot's limit).
+  bool pivot_burst(const physics::BoatKinematics& k, double heading_d, double thrust_sign) const;
   // Of a turn on the spot towards pivot_side_: the angle still to turn to `heading_d` (> 0
   // towards the side; an error just past the stern counts as a turn on round), and the command
   // with the servo hard over (or only the outer fan) at `fraction`.

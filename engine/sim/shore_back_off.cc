@@ -15,35 +15,6 @@ double sgn(double v) {
   return v < 0.0 ? -1.0 : 1.0;
 }
 
-Vec2 nearest_on_segment(const Vec2& p, const Vec2& a, const Vec2& b) {
-  const Vec2 ab = b - a;
-  const double len2 = ab.squaredNorm();
-  const double t = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-  return a + t * ab;
-}
-
-// Whether the segment p0-p1 (box frame) crosses the box |x| <= hx, |y| <= hy (Liang-Barsky).
-bool crosses_box(const Vec2& p0, const Vec2& p1, const Vec2& half) {
-  const Vec2 d = p1 - p0;
-  double t0 = 0.0;
-  double t1 = 1.0;
-  for (int axis = 0; axis < 2; ++axis) {
-    for (const double side : {-1.0, 1.0}) {
-      // Inside: side * (p0 + t d) <= half  <=>  t * (side * d) <= half - side * p0.
-      const double q = half[axis] - side * p0[axis];
-      const double r = side * d[axis];
-      if (r == 0.0) {
-        if (q < 0.0) return false;
-      } else if (r > 0.0) {
-        t1 = std::min(t1, q / r);
-      } else {
-        t0 = std::max(t0, q / r);
-      }
-    }
-  }
-  return t0 <= t1;
-}
-
 }  // namespace
 
 HullFootprint footprint_of(const model::BoatModel& m) {
@@ -66,25 +37,25 @@ std::optional<ShoreProximity> nearest_shore(const HullFootprint& hull, const Vec
   const Vec2 centre = position + to_world(hull.center_m);
   const Vec2& h = hull.half_extent_m;
   const double reach = within_m + h.norm();
+  const Polygon box{{{h.x(), h.y()}, {-h.x(), h.y()}, {-h.x(), -h.y()}, {h.x(), -h.y()}}};
   std::optional<ShoreProximity> best;
   for (const ShoreSegment& seg : shores) {
     // Far segments first, cheaply: the centre's distance less the footprint's half diagonal.
-    if ((nearest_on_segment(centre, seg.a, seg.b) - centre).norm() > reach) continue;
+    if (distance_to_segment(centre, seg.a, seg.b) > reach) continue;
     const Vec2 a = to_box(seg.a);
     const Vec2 b = to_box(seg.b);
     double dist = 0.0;
     Vec2 away{0.0, 0.0};
-    if (crosses_box(a, b, h)) {
+    if (segment_hits_polygon(box, a, b)) {
       // Overlapping: away is the segment's normal on the side of the footprint's centre.
       Vec2 n(-(b - a).y(), (b - a).x());
       if (n.dot(-a) < 0.0) n = -n;
       away = n;
     } else {
       dist = std::numeric_limits<double>::infinity();
-      for (int i = 0; i < 4; ++i) {
-        const Vec2 corner((i == 0 || i == 3) ? h.x() : -h.x(), i < 2 ? h.y() : -h.y());
-        const Vec2 q = nearest_on_segment(corner, a, b);
-        const double d = (corner - q).norm();
+      for (const Vec2& corner : box.points) {
+        Vec2 q;
+        const double d = distance_to_segment(corner, a, b, &q);
         if (d < dist) {
           dist = d;
           away = corner - q;

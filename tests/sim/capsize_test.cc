@@ -6,7 +6,6 @@
 // that speed, it only touches the shore, as before.
 #include <gtest/gtest.h>
 
-#include <cmath>
 #include <optional>
 #include <string>
 
@@ -74,6 +73,7 @@ struct Impact {
   Grounding grounding;
   double speed_before_contact_mps = 0.0;  // ground speed at the last step before the contact
   double fan_rps_end = 0.0;
+  bool backing_off_end = false;  // the controller was backing off the shore at the end
   ControlMode mode_end = ControlMode::kIdle;
   bool grounded = false;
   bool summary_grounded = false;
@@ -103,6 +103,7 @@ Impact ram_the_shore(const model::BoatModel& m, Fidelity f) {
     if (o.groundings > 0 && i % 240 == 0) sim.go_to(0, {0, 0});  // ignored
   }
   o.fan_rps_end = sim.actuators(0).fan_speed_rps[0];
+  o.backing_off_end = sim.controller(0).backing_off();
   o.mode_end = sim.controller(0).mode();
   o.grounded = sim.stats(0).grounded;
   o.summary_grounded = summary_flag(sim, "grounded");
@@ -139,9 +140,13 @@ TEST_P(Aground, WithoutALimitOrWithAHigherOneTheBoatOnlyTouchesTheShore) {
     EXPECT_FALSE(o.summary_grounded);
     EXPECT_EQ(o.mode_end, ControlMode::kGoto) << "still trying to reach its point";
     // Its point lies beyond the shore: pressed against it, the boat backs off and tries again
-    // (shore_back_off.h) with its fan running, forwards or reversed, never cut.
+    // (shore_back_off.h); its fan is never cut: reversed while it backs off, forward otherwise.
     EXPECT_GE(o.back_offs, 1);
-    EXPECT_GT(std::abs(o.fan_rps_end), 10.0);
+    if (o.backing_off_end) {
+      EXPECT_LT(o.fan_rps_end, -10.0);
+    } else {
+      EXPECT_GT(o.fan_rps_end, 10.0);
+    }
   }
 }
 
