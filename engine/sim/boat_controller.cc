@@ -70,6 +70,12 @@ constexpr double kHoldTurnBurst = 0.35;       // fan fraction of a turn on the s
 constexpr double kHoldTurnCoast_s = 1.6;      // yaw rate x this: what the bow turns on by itself
 constexpr double kReleaseHeading_rad = 0.15;  // release only with the bow this close to upstream
 constexpr double kReleaseSlide_mps = 0.03;    // ... and sliding across the current slower than this
+// Outside its radius with the motors on but the fan near idle (the point outside the bow's
+// cone), carried a radius beyond the nearest it came and no nearer for kHoldStall_s (by
+// kHoldProgress_m): the drift learnt is wrong, coast and learn it again.
+constexpr double kHoldStall_s = 20.0;
+constexpr double kHoldProgress_m = 0.5;
+constexpr double kHoldIdleFan = 0.25;  // ... while the hold's fan fraction stays below this
 
 double sgn(double v) {
   return v < 0.0 ? -1.0 : 1.0;
@@ -140,6 +146,7 @@ void BoatController::begin(ControlMode m) {
   released_s_ = 0.0;
   hold_reference_rad_ = 0.0;
   drift_learned_ = false;
+  hold_fan_ = 0.0;
   back_off_.reset();
   shore_turn_ = false;
 }
@@ -490,7 +497,16 @@ physics::ActuatorCommand BoatController::update(const physics::BoatKinematics& k
         velocity_integral_ = Vec2::Zero();
         pivot_side_ = 0.0;
         hold_reference_rad_ = std::atan2(target_.y() - pos.y(), target_.x() - pos.x());
+        hold_best_m_ = d;
+        hold_stalled_s_ = 0.0;
         events.push_back({ControlEventKind::kStationEngaged, 0});
+      } else if (station_on_ && losing_ground(d, dt_s)) {
+        // Carried off with the motors on: the drift learnt while coasting was not the one acting
+        // now (learnt while the boat's own way was still dying out, or a wind that changed).
+        station_on_ = false;
+        released_s_ = 0.0;
+        drift_learned_ = false;
+        events.push_back({ControlEventKind::kStationReleased, 0});
       } else if (station_on_ && ((d < kStationOffFraction * radius_m_ && bow_into_drift(k)) ||
                                  (d < on_at && drift_mps_.norm() <= kMinDrift_mps))) {
         // Back near the point (with no current known yet: inside the engage distance, so the
@@ -557,6 +573,18 @@ double BoatController::corner_speed(const Vec2& pos, double speed_mps) const {
   return std::min(speed_mps, at_corner + kCornerDecel_ps * before);
 }
 
+bool BoatController::losing_ground(double d, double dt_s) {
+  // A turn on the spot is no hold yet (the current carries the boat on while it turns), and a
+  // boat that fights the drift with its fan would only lose more by coasting.
+  if (d < hold_best_m_ - kHoldProgress_m || pivot_side_ != 0.0 || hold_fan_ > kHoldIdleFan) {
+    hold_best_m_ = d;
+    hold_stalled_s_ = 0.0;
+    return false;
+  }
+  hold_stalled_s_ += dt_s;
+  return hold_stalled_s_ >= kHoldStall_s && d > radius_m_ && d > hold_best_m_ + radius_m_;
+}
+
 bool BoatController::bow_into_drift(const physics::BoatKinematics& k) const {
   // Released only with the bow into the current, so the next correction starts straight ahead.
   if (drift_mps_.norm() <= kMinDrift_mps) return true;
@@ -618,6 +646,7 @@ physics::ActuatorCommand BoatController::hold(const physics::BoatKinematics& k) 
   double frac = std::clamp(steady_fan_fraction(s), 0.0, 1.0);
   // An air-boat turns with its fan: enough thrust to turn the bow when it is off.
   frac = std::max(frac, kHoldTurnFan * std::min(1.0, std::abs(err) / kHoldTurnFullError_rad));
+  hold_fan_ = frac;
   const double turn =
       model_.control.heading_kp * err - model_.control.heading_kd * k.angular_body_radps.z();
   return fan_command(frac, turn, kHoldMaxVector_rad);

@@ -127,6 +127,10 @@ class BoatController {
   physics::ActuatorCommand turn_on_the_spot(const physics::BoatKinematics& k,
                                             double heading_d) const;
   bool bow_into_drift(const physics::BoatKinematics& k) const;
+  // Station keeping with the motors on, at distance `d` from the point: true once the hold has
+  // brought the boat no nearer for kHoldStall_s (not counting turns on the spot) and it is
+  // outside its radius.
+  bool losing_ground(double d, double dt_s);
   // Path and goto: backing off a shore that pins the hull, then turning the bow on the spot
   // towards the point; nothing once clear and turned (the follower steers).
   std::optional<physics::ActuatorCommand> recover_from_shore(const physics::BoatKinematics& k,
@@ -158,6 +162,9 @@ class BoatController {
   double released_s_ = 0.0;           // station keeping: time since the motors stopped
   double hold_reference_rad_ = 0.0;   // station keeping: the axis of the bow's cone (hold())
   bool drift_learned_ = false;        // station keeping: coasted long enough to know the drift
+  double hold_best_m_ = 0.0;          // station keeping: nearest the motors have brought it ...
+  double hold_stalled_s_ = 0.0;       // ... and how long since they last brought it nearer
+  double hold_fan_ = 0.0;             // station keeping: the fan fraction hold() last gave
   PathTracking tracking_;
   AvoidanceInput avoidance_;  // this control step's neighbours (set by the simulation)
   std::span<const ShoreSegment> shores_;
