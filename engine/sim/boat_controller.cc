@@ -149,6 +149,7 @@ void BoatController::begin(ControlMode m) {
   hold_fan_ = 0.0;
   back_off_.reset();
   shore_turn_ = false;
+  hold_at_end_ = false;
 }
 
 void BoatController::follow_path(std::vector<Vec2> waypoints, std::optional<double> speed_mps,
@@ -452,6 +453,11 @@ physics::ActuatorCommand BoatController::update(const physics::BoatKinematics& k
         events.push_back({mode_ == ControlMode::kPath ? ControlEventKind::kPathCompleted
                                                       : ControlEventKind::kGotoReached,
                           static_cast<int>(path_.size())});
+        if (hold_at_end_) {
+          const Vec2 last = path_.back();
+          station_keep(last);
+          return {};
+        }
         path_.clear();
         tracking_.end_path();
         mode_ = ControlMode::kIdle;
@@ -670,6 +676,7 @@ void BoatController::append_state(std::vector<double>& out) const {
   tracking_.append_state(out);
   back_off_.append_state(out);
   if (shore_turn_) out.insert(out.end(), {1.0, pivot_side_});
+  if (hold_at_end_) out.push_back(2.0);
 }
 
 }  // namespace flotilla::sim

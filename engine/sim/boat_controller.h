@@ -54,6 +54,9 @@ class BoatController {
                    std::optional<double> radius_m = {});
   void go_to(const Vec2& point, std::optional<double> speed_mps = {},
              std::optional<double> radius_m = {});
+  // The path or goto in progress ends in station keeping at its last point (the model's station
+  // radius) instead of stopping; a later command drops this with the path.
+  void hold_at_end() { hold_at_end_ = mode_ == ControlMode::kPath || mode_ == ControlMode::kGoto; }
   // Keeps the boat within `radius_m` (default: the model's station radius) of `point`. Already
   // holding that point, it goes on (what it learnt of the drift, its motors) with the new radius.
   void station_keep(const Vec2& point, std::optional<double> radius_m = {});
@@ -169,7 +172,8 @@ class BoatController {
   AvoidanceInput avoidance_;  // this control step's neighbours (set by the simulation)
   std::span<const ShoreSegment> shores_;
   ShoreBackOff back_off_;
-  bool shore_turn_ = false;  // turning on the spot after backing off a shore
+  bool shore_turn_ = false;   // turning on the spot after backing off a shore
+  bool hold_at_end_ = false;  // the path ends in station keeping (hold_at_end())
 };
 
 }  // namespace flotilla::sim

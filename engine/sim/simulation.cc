@@ -162,6 +162,10 @@ void Simulation::station_keep(int boat, const Vec2& point, std::optional<double>
   emit(boat, SimEventKind::kCommand, CommandStarted{CommandKind::kStationKeep});
 }
 
+void Simulation::hold_at_end(int boat) {
+  boats_.at(static_cast<std::size_t>(boat)).controller.hold_at_end();
+}
+
 void Simulation::stop(int boat) {
   boats_.at(static_cast<std::size_t>(boat)).controller.stop();
   world_->set_command(boat, {});
@@ -187,9 +191,11 @@ void Simulation::apply_due_commands() {
     switch (c.kind) {
       case world::CommandKind::kPath:
         follow_path(b, c.points_m, c.speed_mps, c.radius_m);
+        if (c.hold) hold_at_end(b);
         break;
       case world::CommandKind::kGoto:
         if (!c.points_m.empty()) go_to(b, c.points_m.front(), c.speed_mps, c.radius_m);
+        if (c.hold) hold_at_end(b);
         break;
       case world::CommandKind::kStationKeep:
         if (!c.points_m.empty()) station_keep(b, c.points_m.front(), c.radius_m);

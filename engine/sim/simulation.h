@@ -74,6 +74,8 @@ class Simulation {
   void go_to(int boat, const Vec2& point, std::optional<double> speed_mps = {},
              std::optional<double> radius_m = {});
   void station_keep(int boat, const Vec2& point, std::optional<double> radius_m = {});
+  // The boat's path or goto in progress ends in station keeping at its last point.
+  void hold_at_end(int boat);
   void stop(int boat);
   void recharge(int boat, double fraction = 1.0);
 

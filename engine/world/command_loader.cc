@@ -45,6 +45,7 @@ class CommandReader {
     if (good && c.kind == CommandKind::kStop && (c.speed_mps || c.radius_m)) {
       sink_.warning(c.where, what + ": speed_mps and radius_m have no effect on stop");
     }
+    good = read_hold(m, &c, good) && good;
     m.finish();
     if (!good) return std::nullopt;
     return c;
@@ -62,6 +63,21 @@ class CommandReader {
                                    format_number(sim_.duration_s) + " s) and never runs");
     }
     c->time_s = *v;
+    return true;
+  }
+
+  // `hold: true` on goto and path (read after the action, which it needs: `action_known`).
+  bool read_hold(LayeredMap& m, CommandSpec* c, bool action_known) {
+    LayeredValue h = m.get("hold");
+    if (!h.defined()) return true;
+    auto on = h.top().as_bool(sink_, m.child("hold"));
+    if (!on) return false;
+    if (action_known && c->kind != CommandKind::kGoto && c->kind != CommandKind::kPath) {
+      sink_.error(h.where(), m.child("hold") + " is for goto and path",
+                  "a boat told to station_keep holds already; one told to stop drifts");
+      return false;
+    }
+    c->hold = *on;
     return true;
   }
 

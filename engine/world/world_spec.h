@@ -122,6 +122,7 @@ struct CommandSpec {
   std::vector<Vec2> points_m;       // goto: 1 point; path: the waypoints; station: 1 point
   std::optional<double> speed_mps;  // overrides the model's cruise speed
   std::optional<double> radius_m;   // acceptance radius (path, goto) or station radius
+  bool hold = false;                // path, goto: hold station at the last point on arrival
   SourceLocation where;
 };
 

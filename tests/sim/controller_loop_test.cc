@@ -103,6 +103,34 @@ TEST(GoTo, ArrivesAndStops) {
   EXPECT_LT(sim.kinematics(0).ground_speed_mps(), 0.1);  // motors off, drag stops it
 }
 
+TEST(GoTo, WithHoldAtEndHoldsStationAtThePointInCurrent) {
+  world::ScenarioSpec s = open_scenario(1, Fidelity::kPlanar);
+  s.world.current.field = world::UniformCurrent{{0.0, 0.3}};
+  Simulation sim(s, default_models(s));
+  const Vec2 point(30.0, 0.0);
+  sim.go_to(0, point);
+  sim.hold_at_end(0);
+  bool reached = false;
+  for (Tick i = 0; i < static_cast<Tick>(120.0 / sim.dt_s()) && !reached; ++i) {
+    sim.step();
+    for (const SimEvent& e : sim.last_events()) reached |= e.kind == SimEventKind::kGotoReached;
+  }
+  ASSERT_TRUE(reached);
+  EXPECT_EQ(sim.controller(0).mode(), ControlMode::kStationKeep);
+  // Without the hold the 0.3 m/s current would carry it 90 m in these 300 s.
+  const double radius = default_models(s).front()->control.station_radius_m;
+  double worst_after_60s = 0.0;
+  for (Tick i = 0; i < static_cast<Tick>(300.0 / sim.dt_s()); ++i) {
+    sim.step();
+    if (i * sim.dt_s() > 60.0) {
+      worst_after_60s =
+          std::max(worst_after_60s, (sim.kinematics(0).position_m.head<2>() - point).norm());
+    }
+  }
+  EXPECT_EQ(sim.controller(0).mode(), ControlMode::kStationKeep);
+  EXPECT_LE(worst_after_60s, radius);
+}
+
 TEST(Stop, KeepsTheRemainingPath) {
   world::ScenarioSpec s = open_scenario(1, Fidelity::kPlanar);
   Simulation sim(s, default_models(s));

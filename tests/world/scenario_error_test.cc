@@ -258,6 +258,18 @@ TEST_F(ScenarioError, StopFalse) {
             at(8, 21) + "commands[0].stop must be true (or leave the command out)");
 }
 
+TEST_F(ScenarioError, HoldOnStop) {
+  EXPECT_EQ(command_errors("  - {boat: a, stop: true, hold: true}\n"),
+            at(8, 33) +
+                "commands[0].hold is for goto and path\n"
+                "  hint: a boat told to station_keep holds already; one told to stop drifts");
+}
+
+TEST_F(ScenarioError, HoldNotABool) {
+  EXPECT_EQ(command_errors("  - {boat: a, goto: [10, 10], hold: 3}\n"),
+            at(8, 37) + "commands[0].hold must be true or false, got '3'");
+}
+
 TEST_F(ScenarioError, UnknownPointName) {
   EXPECT_EQ(load_errors(dir_, square_world("  locations: [[10, 10], [20, 20]]\n") + kOneBoat +
                                   "commands:\n  - {boat: a, path: [L1, L3]}\n"),
