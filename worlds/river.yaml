@@ -48,10 +48,12 @@ sim:
   control_rate_hz: 20
   record_rate_hz: 10
 
+# The surveyor holds station at the end of its survey, 11 m upstream of the ferry berthed at the
+# jetty: without `hold` it would drift down onto the ferry (it did, to 1 m, at about 350 s).
 commands:
   - {boat: ferry, path: [[100, 12], [100, -12], [100, 12], [100, -12]], speed_mps: 1.5, radius_m: 3}
   - {boat: surveyor, path: [[300, 12], east_gauge, [260, 12], mid_gauge, [120, 12], west_gauge,
-                            [30, 12]], speed_mps: 1.6, radius_m: 3}
+                            [30, 12]], speed_mps: 1.6, radius_m: 3, hold: true}
   - {boat: drifter, stop: true}
   - {time_s: 120, boat: drifter, station_keep: [160, -8], radius_m: 4}
   - {time_s: 130, boat: ferry, station_keep: jetty, radius_m: 3}

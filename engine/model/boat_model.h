@@ -122,7 +122,7 @@ enum class Guidance {
 struct ControlParams {
   double cruise_speed_mps = 1.5;
   double acceptance_radius_m = 2.0;
-  Guidance guidance = Guidance::kVelocityVector;
+  Guidance guidance = Guidance::kPivotTurns;
   double lookahead_m = 4.0;           // velocity_vector: the aim point's distance ahead on the leg
   double los_lookahead_m = 8.0;       // pivot_turns: the line of sight's lookahead along the leg
   double heading_kp = 2.0;            // vector angle (or differential) per rad of heading error

@@ -34,6 +34,8 @@ constexpr double kPivotMaxSpeed_mps = 0.9;  // surge and sway together
 constexpr double kPivotMaxRate_radps = 0.8;
 constexpr double kPivotDecel_radps2 = 0.5;   // the yaw deceleration assumed with the fan off
 constexpr double kMinBearing_rad = 0.2;      // a point this close to the course is no pivot
+constexpr double kPivotClear_m = 2.0;        // another boat this close ahead: pivot astern
+constexpr double kPivotAhead_rad = 1.05;     // ... within this of the bow (60 deg)
 constexpr double kMinAvoidSpeed_mps = 1e-3;  // slowest velocity avoidance hands to the guidance
 // Speed and turning.
 constexpr double kSpeedIntegralLimit = 0.3;  // fraction of full fan speed
@@ -311,7 +313,27 @@ physics::ActuatorCommand BoatController::pivot(const physics::BoatKinematics& k,
                                                double heading_d) const {
   // The side is kept for the whole turn: a wanted heading that moves through the stern would
   // otherwise turn the bow back and forth.
+  if (boat_ahead(k)) {
+    // Reversed: brake while there is way on towards the other boat, then turn astern.
+    const bool burst = k.velocity_body_mps.x() > 0.0 || pivot_burst(k, heading_d, -1.0);
+    return astern_turn_command(model_.actuators, pivot_side_, burst ? 1.0 : 0.0);
+  }
   return hard_over(pivot_burst(k, heading_d, 1.0) ? 1.0 : 0.0);
+}
+
+bool BoatController::boat_ahead(const physics::BoatKinematics& k) const {
+  // Ahead of the bow (where a burst drives) or of the way the hull is still sliding.
+  const Vec2 bow(std::cos(k.yaw_rad), std::sin(k.yaw_rad));
+  const Vec2 v = k.velocity_world_mps.head<2>();
+  const bool sliding = v.norm() > kPivotMaxSurge_mps;
+  for (const AvoidanceNeighbour& n : avoidance_.neighbours) {
+    const Vec2 rel = n.body.position_m - avoidance_.self.position_m;
+    const double gap = rel.norm() - n.body.radius_m - avoidance_.self.radius_m;
+    if (gap >= kPivotClear_m) continue;
+    const double cone = std::cos(kPivotAhead_rad) * rel.norm();
+    if (rel.dot(bow) > cone || (sliding && rel.dot(v) > cone * v.norm())) return true;
+  }
+  return false;
 }
 
 bool BoatController::pivot_burst(const physics::BoatKinematics& k, double heading_d,

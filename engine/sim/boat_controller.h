@@ -98,8 +98,13 @@ class BoatController {
                                                  const Vec2& to, double speed_mps, double dt_s);
   physics::ActuatorCommand steer_pivot_turns(const physics::BoatKinematics& k, const Vec2& from,
                                              const Vec2& to, double speed_mps, double dt_s);
-  // Turning nearly on the spot towards `heading_d` (see steer()).
+  // Turning nearly on the spot towards `heading_d` (see steer()); astern, braking first, while
+  // another boat is close ahead of the bow (boat_ahead()).
   physics::ActuatorCommand pivot(const physics::BoatKinematics& k, double heading_d) const;
+  // Whether another boat's circle is within kPivotClear_m of this one's, within kPivotAhead_rad of
+  // the bow (a forward burst would drive into it) or of the ground velocity while the hull still
+  // slides faster than kPivotMaxSurge_mps (its way would carry it into it).
+  bool boat_ahead(const physics::BoatKinematics& k) const;
   // Whether a turn on the spot to `heading_d` gives a full-thrust burst now: the bow turning
   // slower than it can still stop by, and the hull nearly at rest (its surge along the thrust,
   // `thrust_sign` +1 forward, -1 reversed, below the pivot's limit).

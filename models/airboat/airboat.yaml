@@ -61,7 +61,7 @@ battery:
 control:
   cruise_speed_mps: 1.5
   acceptance_radius_m: 2.0
-  guidance: velocity_vector  # or pivot_turns (docs/physics.md, Guidance)
+  guidance: pivot_turns  # or velocity_vector (docs/physics.md, Guidance)
   lookahead_m: 4.0
   los_lookahead_m: 8.0
   heading_kp_per_rad: 2.0

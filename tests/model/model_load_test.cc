@@ -110,7 +110,7 @@ TEST(ModelLoad, AirboatSidecarParameters) {
   EXPECT_DOUBLE_EQ(c.acceptance_radius_m, 2.0);
   EXPECT_DOUBLE_EQ(c.lookahead_m, 4.0);
   EXPECT_DOUBLE_EQ(c.los_lookahead_m, 8.0);
-  EXPECT_EQ(c.guidance, Guidance::kVelocityVector);
+  EXPECT_EQ(c.guidance, Guidance::kPivotTurns);
   EXPECT_DOUBLE_EQ(c.heading_kp, 2.0);
   EXPECT_DOUBLE_EQ(c.heading_kd, 0.8);
   EXPECT_DOUBLE_EQ(c.speed_kp, 0.8);
