@@ -115,9 +115,9 @@ TEST_P(Avoidance, APivotBesideABoatAheadTurnsAsternInsteadOfDrivingIntoIt) {
   const auto limit = static_cast<Tick>(120.0 / sim.dt_s());
   while (!done && sim.tick() < limit) {
     sim.step();
-    closest = std::min(closest, (sim.kinematics(0).position_m.head<2>() -
-                                 sim.kinematics(1).position_m.head<2>())
-                                    .norm());
+    closest = std::min(
+        closest,
+        (sim.kinematics(0).position_m.head<2>() - sim.kinematics(1).position_m.head<2>()).norm());
     for (const SimEvent& ev : sim.last_events()) {
       contacts += ev.kind == SimEventKind::kCollisionBoat;
       done |= ev.kind == SimEventKind::kGotoReached;
