@@ -34,8 +34,6 @@ constexpr double kPivotMaxSpeed_mps = 0.9;  // surge and sway together
 constexpr double kPivotMaxRate_radps = 0.8;
 constexpr double kPivotDecel_radps2 = 0.5;   // the yaw deceleration assumed with the fan off
 constexpr double kMinBearing_rad = 0.2;      // a point this close to the course is no pivot
-constexpr double kPivotClear_m = 2.0;        // another boat this close ahead: pivot astern
-constexpr double kPivotAhead_rad = 1.05;     // ... within this of the bow (60 deg)
 constexpr double kMinAvoidSpeed_mps = 1e-3;  // slowest velocity avoidance hands to the guidance
 // Speed and turning.
 constexpr double kSpeedIntegralLimit = 0.3;  // fraction of full fan speed
@@ -70,6 +68,7 @@ constexpr double kHoldTurnEnter_rad = 0.9;      // bow this far off the wanted h
 constexpr double kHoldTurnExit_rad = 0.25;
 constexpr double kHoldTurnBurst = 0.35;       // fan fraction of a turn on the spot
 constexpr double kHoldTurnCoast_s = 1.6;      // yaw rate x this: what the bow turns on by itself
+constexpr double kHoldTurnSurge_mps = 0.1;  // surge that switches the turn's thrust direction
 constexpr double kReleaseHeading_rad = 0.15;  // release only with the bow this close to upstream
 constexpr double kReleaseSlide_mps = 0.03;    // ... and sliding across the current slower than this
 // Outside its radius with the motors on but the fan near idle (the point outside the bow's
@@ -149,6 +148,7 @@ void BoatController::begin(ControlMode m) {
   hold_reference_rad_ = 0.0;
   drift_learned_ = false;
   hold_fan_ = 0.0;
+  turn_thrust_sign_ = 1.0;
   back_off_.reset();
   shore_turn_ = false;
   hold_at_end_ = false;
@@ -313,27 +313,7 @@ physics::ActuatorCommand BoatController::pivot(const physics::BoatKinematics& k,
                                                double heading_d) const {
   // The side is kept for the whole turn: a wanted heading that moves through the stern would
   // otherwise turn the bow back and forth.
-  if (boat_ahead(k)) {
-    // Reversed: brake while there is way on towards the other boat, then turn astern.
-    const bool burst = k.velocity_body_mps.x() > 0.0 || pivot_burst(k, heading_d, -1.0);
-    return astern_turn_command(model_.actuators, pivot_side_, burst ? 1.0 : 0.0);
-  }
   return hard_over(pivot_burst(k, heading_d, 1.0) ? 1.0 : 0.0);
-}
-
-bool BoatController::boat_ahead(const physics::BoatKinematics& k) const {
-  // Ahead of the bow (where a burst drives) or of the way the hull is still sliding.
-  const Vec2 bow(std::cos(k.yaw_rad), std::sin(k.yaw_rad));
-  const Vec2 v = k.velocity_world_mps.head<2>();
-  const bool sliding = v.norm() > kPivotMaxSurge_mps;
-  for (const AvoidanceNeighbour& n : avoidance_.neighbours) {
-    const Vec2 rel = n.body.position_m - avoidance_.self.position_m;
-    const double gap = rel.norm() - n.body.radius_m - avoidance_.self.radius_m;
-    if (gap >= kPivotClear_m) continue;
-    const double cone = std::cos(kPivotAhead_rad) * rel.norm();
-    if (rel.dot(bow) > cone || (sliding && rel.dot(v) > cone * v.norm())) return true;
-  }
-  return false;
 }
 
 bool BoatController::pivot_burst(const physics::BoatKinematics& k, double heading_d,
@@ -681,12 +661,19 @@ physics::ActuatorCommand BoatController::hold(const physics::BoatKinematics& k) 
 }
 
 physics::ActuatorCommand BoatController::turn_on_the_spot(const physics::BoatKinematics& k,
-                                                          double heading_d) const {
+                                                          double heading_d) {
   // As pivot(), servo hard over, but at a low fan speed and only while the bow would not coast
   // to the wanted heading by itself: every newton-second of side thrust slides the hull about
-  // 1/Y_v metres, so the turn that moves the boat least is a slow one.
+  // 1/Y_v metres, so the turn that moves the boat least is a slow one. The thrust turns the bow
+  // the same way forward (servo one side) and reversed (servo the other): it is reversed once the
+  // hull surges ahead, forward once it backs, so the turn does not carry the boat off.
+  const double surge = k.velocity_body_mps.x();
+  if (surge > kHoldTurnSurge_mps) turn_thrust_sign_ = -1.0;
+  if (surge < -kHoldTurnSurge_mps) turn_thrust_sign_ = 1.0;
   const double rate = k.angular_body_radps.z() * pivot_side_;
-  return hard_over(turn_to_go(k, heading_d) > rate * kHoldTurnCoast_s ? kHoldTurnBurst : 0.0);
+  const double fraction = turn_to_go(k, heading_d) > rate * kHoldTurnCoast_s ? kHoldTurnBurst : 0.0;
+  return turn_thrust_sign_ > 0.0 ? hard_over(fraction)
+                                 : astern_turn_command(model_.actuators, pivot_side_, fraction);
 }
 
 void BoatController::append_state(std::vector<double>& out) const {

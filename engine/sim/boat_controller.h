@@ -98,13 +98,8 @@ class BoatController {
                                                  const Vec2& to, double speed_mps, double dt_s);
   physics::ActuatorCommand steer_pivot_turns(const physics::BoatKinematics& k, const Vec2& from,
                                              const Vec2& to, double speed_mps, double dt_s);
-  // Turning nearly on the spot towards `heading_d` (see steer()); astern, braking first, while
-  // another boat is close ahead of the bow (boat_ahead()).
+  // Turning nearly on the spot towards `heading_d` (see steer()).
   physics::ActuatorCommand pivot(const physics::BoatKinematics& k, double heading_d) const;
-  // Whether another boat's circle is within kPivotClear_m of this one's, within kPivotAhead_rad of
-  // the bow (a forward burst would drive into it) or of the ground velocity while the hull still
-  // slides faster than kPivotMaxSurge_mps (its way would carry it into it).
-  bool boat_ahead(const physics::BoatKinematics& k) const;
   // Whether a turn on the spot to `heading_d` gives a full-thrust burst now: the bow turning
   // slower than it can still stop by, and the hull nearly at rest (its surge along the thrust,
   // `thrust_sign` +1 forward, -1 reversed, below the pivot's limit).
@@ -132,8 +127,7 @@ class BoatController {
                                    double max_vector_rad = std::numeric_limits<double>::infinity());
   physics::ActuatorCommand hold(const physics::BoatKinematics& k);
   // Station keeping's turn on the spot towards `heading_d`, to the side pivot_side_.
-  physics::ActuatorCommand turn_on_the_spot(const physics::BoatKinematics& k,
-                                            double heading_d) const;
+  physics::ActuatorCommand turn_on_the_spot(const physics::BoatKinematics& k, double heading_d);
   bool bow_into_drift(const physics::BoatKinematics& k) const;
   // Station keeping with the motors on, at distance `d` from the point: true once the hold has
   // brought the boat no nearer for kHoldStall_s (not counting turns on the spot) and it is
@@ -173,6 +167,7 @@ class BoatController {
   double hold_best_m_ = 0.0;          // station keeping: nearest the motors have brought it ...
   double hold_stalled_s_ = 0.0;       // ... and how long since they last brought it nearer
   double hold_fan_ = 0.0;             // station keeping: the fan fraction hold() last gave
+  double turn_thrust_sign_ = 1.0;     // station keeping's turn on the spot: +1 forward, -1 reversed
   PathTracking tracking_;
   AvoidanceInput avoidance_;  // this control step's neighbours (set by the simulation)
   std::span<const ShoreSegment> shores_;

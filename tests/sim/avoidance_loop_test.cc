@@ -1,11 +1,9 @@
 // Boat-boat avoidance in the loop (physics, controllers, ORCA): two boats head-on and two crossing
 // at 90 degrees pass without contact with avoidance on, and collide with it off (so the tests can
-// fail); a boat holding station on a track is passed; a pivot beside a boat ahead turns astern;
-// both fidelities.
+// fail); a boat holding station on a track is passed; both fidelities.
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstdio>
 #include <string>
 
 #include "engine/sim/simulation.h"
@@ -96,35 +94,6 @@ TEST_P(Avoidance, ABoatHoldingStationIsPassed) {
       done |= ev.kind == SimEventKind::kPathCompleted;
     }
   }
-  EXPECT_EQ(contacts, 0);
-  EXPECT_TRUE(done);
-}
-
-TEST_P(Avoidance, APivotBesideABoatAheadTurnsAsternInsteadOfDrivingIntoIt) {
-  // Alpha lies at rest with bravo 2.5 m ahead of its bow and is sent to a point abeam: the turn
-  // is a pivot. Its forward bursts would drive into bravo; it turns astern instead.
-  world::ScenarioSpec s = open_scenario(2, GetParam(), 400.0);
-  s.boats[0].position_m = {0.0, 0.0};
-  s.boats[1].position_m = {2.5, 0.0};
-  Simulation sim(s, default_models(s));
-  sim.go_to(0, {0.0, 20.0}, 1.5, 2.0);
-  sim.station_keep(1, {2.5, 0.0}, 3.0);
-  int contacts = 0;
-  bool done = false;
-  double closest = 1e9;
-  const auto limit = static_cast<Tick>(120.0 / sim.dt_s());
-  while (!done && sim.tick() < limit) {
-    sim.step();
-    closest = std::min(
-        closest,
-        (sim.kinematics(0).position_m.head<2>() - sim.kinematics(1).position_m.head<2>()).norm());
-    for (const SimEvent& ev : sim.last_events()) {
-      contacts += ev.kind == SimEventKind::kCollisionBoat;
-      done |= ev.kind == SimEventKind::kGotoReached;
-    }
-  }
-  std::printf("pivot beside a boat ahead: closest %.2f m, %d contacts, reached %s at %.1f s\n",
-              closest, contacts, done ? "yes" : "no", sim.time_s());
   EXPECT_EQ(contacts, 0);
   EXPECT_TRUE(done);
 }

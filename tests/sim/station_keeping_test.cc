@@ -158,9 +158,9 @@ class StationKeepingWind : public ::testing::TestWithParam<WindCase> {};
 
 // Disabled: issue 14's 5 m in the lake's wind is not met yet. Measured (run it with
 // --gtest_also_run_disabled_tests --gtest_filter='*StationKeepingWind*'; stop 23, with the drift
-// relearning): lake.yaml 65/72 (planar) and 65/72 (full) of the starts hold 5 m, worst 14.2 /
-// 12.5 m (starts upwind, still drifting back
-// in a 0.1 m/s drift at 120-210 s); lake_windy.yaml 24/72 and 29/72, worst 8.3 / 13.6 m (coasting,
+// relearning and the reversing turn on the spot): lake.yaml 71/72 (planar) and 71/72 (full) of
+// the starts hold 5 m, worst 5.74 / 5.19 m (one late excursion, at 537-563 s); lake_windy.yaml
+// 23/72 and 28/72, worst 8.3 / 13.6 m (coasting,
 // the hull turns beam-on to the gusts, so every re-engagement starts with a sliding turn, and the
 // drift learnt while coasting jumps with the gusts). Enable it when the law holds there.
 TEST_P(StationKeepingWind, DISABLED_HoldsFiveMetresFromEveryStartHeadingAndPosition) {
