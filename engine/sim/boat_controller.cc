@@ -68,7 +68,7 @@ constexpr double kHoldTurnEnter_rad = 0.9;      // bow this far off the wanted h
 constexpr double kHoldTurnExit_rad = 0.25;
 constexpr double kHoldTurnBurst = 0.35;       // fan fraction of a turn on the spot
 constexpr double kHoldTurnCoast_s = 1.6;      // yaw rate x this: what the bow turns on by itself
-constexpr double kHoldTurnSurge_mps = 0.1;  // surge that switches the turn's thrust direction
+constexpr double kHoldTurnSurge_mps = 0.1;    // surge that switches the turn's thrust direction
 constexpr double kReleaseHeading_rad = 0.15;  // release only with the bow this close to upstream
 constexpr double kReleaseSlide_mps = 0.03;    // ... and sliding across the current slower than this
 // Outside its radius with the motors on but the fan near idle (the point outside the bow's
@@ -316,6 +316,20 @@ physics::ActuatorCommand BoatController::pivot(const physics::BoatKinematics& k,
   return hard_over(pivot_burst(k, heading_d, 1.0) ? 1.0 : 0.0);
 }
 
+double BoatController::acceptance_radius(std::size_t i) const {
+  // A point that a boat which does not avoid (holding station, drifting) covers -- a dock where
+  // boats wait after their swap, a corner round an island where paths meet -- cannot be reached
+  // without touching it: it counts once this boat is as near as that boat lets it come.
+  double r = radius_m_;
+  for (const AvoidanceNeighbour& n : avoidance_.neighbours) {
+    const double clear = n.body.radius_m + avoidance_.self.radius_m;
+    if (!n.reciprocal && (n.body.position_m - path_[i]).norm() < clear) {
+      r = std::max(r, radius_m_ + clear);
+    }
+  }
+  return r;
+}
+
 bool BoatController::pivot_burst(const physics::BoatKinematics& k, double heading_d,
                                  double thrust_sign) const {
   const double err = turn_to_go(k, heading_d);
@@ -442,7 +456,7 @@ physics::ActuatorCommand BoatController::update(const physics::BoatKinematics& k
       return {};
     case ControlMode::kPath:
     case ControlMode::kGoto: {
-      while (next_ < path_.size() && (path_[next_] - pos).norm() <= radius_m_) {
+      while (next_ < path_.size() && (path_[next_] - pos).norm() <= acceptance_radius(next_)) {
         if (mode_ == ControlMode::kPath) {
           events.push_back({ControlEventKind::kWaypointReached, static_cast<int>(next_)});
         }

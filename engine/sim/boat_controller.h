@@ -100,6 +100,9 @@ class BoatController {
                                              const Vec2& to, double speed_mps, double dt_s);
   // Turning nearly on the spot towards `heading_d` (see steer()).
   physics::ActuatorCommand pivot(const physics::BoatKinematics& k, double heading_d) const;
+  // Within what distance point `i` of the path counts as reached: the command's radius, widened
+  // by the two avoidance circles where a boat that does not avoid (holding, drifting) covers it.
+  double acceptance_radius(std::size_t i) const;
   // Whether a turn on the spot to `heading_d` gives a full-thrust burst now: the bow turning
   // slower than it can still stop by, and the hull nearly at rest (its surge along the thrust,
   // `thrust_sign` +1 forward, -1 reversed, below the pivot's limit).

@@ -1,9 +1,11 @@
 // Boat-boat avoidance in the loop (physics, controllers, ORCA): two boats head-on and two crossing
 // at 90 degrees pass without contact with avoidance on, and collide with it off (so the tests can
-// fail); a boat holding station on a track is passed; both fidelities.
+// fail); a boat holding station on a track is passed, and boats holding on a goto's point are
+// arrived beside; both fidelities.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include "engine/sim/simulation.h"
@@ -96,6 +98,36 @@ TEST_P(Avoidance, ABoatHoldingStationIsPassed) {
   }
   EXPECT_EQ(contacts, 0);
   EXPECT_TRUE(done);
+}
+
+TEST_P(Avoidance, APointCoveredByBoatsHoldingStationCountsAsReachedBesideThem) {
+  // Bravo and charlie hold station either side of alpha's goto point (a dock where two boats wait
+  // after their swaps): alpha cannot come within its 2 m without touching them, so it arrives
+  // beside them (without the widened radius it circles the dock until the run ends).
+  world::ScenarioSpec s = open_scenario(3, GetParam(), 400.0);
+  s.boats[0].position_m = {-30.0, 0.0};
+  s.boats[1].position_m = {0.0, 0.8};
+  s.boats[2].position_m = {0.0, -0.8};
+  Simulation sim(s, default_models(s));
+  sim.go_to(0, {0.0, 0.0}, 1.5, 2.0);
+  sim.station_keep(1, {0.0, 0.8}, 3.0);
+  sim.station_keep(2, {0.0, -0.8}, 3.0);
+  int contacts = 0;
+  bool reached = false;
+  const auto limit = static_cast<Tick>(120.0 / sim.dt_s());
+  while (!reached && sim.tick() < limit) {
+    sim.step();
+    for (const SimEvent& ev : sim.last_events()) {
+      contacts += ev.kind == SimEventKind::kCollisionBoat;
+      reached |= ev.kind == SimEventKind::kGotoReached;
+    }
+  }
+  std::printf("goto a point two holding boats cover: reached %s at %.1f s, %.2f m from it\n",
+              reached ? "yes" : "no", sim.time_s(), sim.kinematics(0).position_m.head<2>().norm());
+  EXPECT_TRUE(reached) << "still going at " << sim.time_s() << " s";
+  EXPECT_EQ(contacts, 0);
+  // Arrived beside them: within the 2 m radius plus the two avoidance circles of the point.
+  EXPECT_LT(sim.kinematics(0).position_m.head<2>().norm(), 2.0 + 2.0 * (0.56 + 1.0) + 0.5);
 }
 
 INSTANTIATE_TEST_SUITE_P(Fidelity, Avoidance, ::testing::Values(Fidelity::kFull, Fidelity::kPlanar),
