@@ -132,9 +132,10 @@ class BoatController {
   // Station keeping's turn on the spot towards `heading_d`, to the side pivot_side_.
   physics::ActuatorCommand turn_on_the_spot(const physics::BoatKinematics& k, double heading_d);
   bool bow_into_drift(const physics::BoatKinematics& k) const;
-  // Station keeping with the motors on, at distance `d` from the point: true once the hold has
-  // brought the boat no nearer for kHoldStall_s (not counting turns on the spot) and it is
-  // outside its radius.
+  // Station keeping with the motors on, at distance `d` from the point: true once the hold, its
+  // fan near idle, has brought the boat no nearer for kHoldStall_s (turns on the spot and a
+  // working fan restart the count) and it is outside its radius, a radius beyond the nearest it
+  // came: the drift it learnt is wrong.
   bool losing_ground(double d, double dt_s);
   // Path and goto: backing off a shore that pins the hull, then turning the bow on the spot
   // towards the point; nothing once clear and turned (the follower steers).
