@@ -54,6 +54,25 @@ Encounter run_pair(Fidelity fidelity, bool avoidance, const Vec2& a0, const Vec2
   return e;
 }
 
+// Steps `sim` until a `until` event or `limit_s`, counting boat-boat contacts on the way.
+struct RunOutcome {
+  int boat_contacts = 0;
+  bool done = false;
+};
+
+RunOutcome run_until(Simulation& sim, SimEventKind until, double limit_s = 120.0) {
+  RunOutcome o;
+  const auto limit = static_cast<Tick>(limit_s / sim.dt_s());
+  while (!o.done && sim.tick() < limit) {
+    sim.step();
+    for (const SimEvent& ev : sim.last_events()) {
+      o.boat_contacts += ev.kind == SimEventKind::kCollisionBoat;
+      o.done |= ev.kind == until;
+    }
+  }
+  return o;
+}
+
 class Avoidance : public ::testing::TestWithParam<Fidelity> {};
 
 TEST_P(Avoidance, HeadOnBoatsPassWithoutContact) {
@@ -86,18 +105,9 @@ TEST_P(Avoidance, ABoatHoldingStationIsPassed) {
   Simulation sim(s, default_models(s));
   sim.follow_path(0, {{40.0, 0.0}}, 1.5, 2.0);
   sim.station_keep(1, {0.0, 0.0}, 3.0);
-  int contacts = 0;
-  bool done = false;
-  const auto limit = static_cast<Tick>(120.0 / sim.dt_s());
-  while (!done && sim.tick() < limit) {
-    sim.step();
-    for (const SimEvent& ev : sim.last_events()) {
-      contacts += ev.kind == SimEventKind::kCollisionBoat;
-      done |= ev.kind == SimEventKind::kPathCompleted;
-    }
-  }
-  EXPECT_EQ(contacts, 0);
-  EXPECT_TRUE(done);
+  const RunOutcome o = run_until(sim, SimEventKind::kPathCompleted);
+  EXPECT_EQ(o.boat_contacts, 0);
+  EXPECT_TRUE(o.done);
 }
 
 TEST_P(Avoidance, APointCoveredByBoatsHoldingStationCountsAsReachedBesideThem) {
@@ -112,20 +122,12 @@ TEST_P(Avoidance, APointCoveredByBoatsHoldingStationCountsAsReachedBesideThem) {
   sim.go_to(0, {0.0, 0.0}, 1.5, 2.0);
   sim.station_keep(1, {0.0, 0.8}, 3.0);
   sim.station_keep(2, {0.0, -0.8}, 3.0);
-  int contacts = 0;
-  bool reached = false;
-  const auto limit = static_cast<Tick>(120.0 / sim.dt_s());
-  while (!reached && sim.tick() < limit) {
-    sim.step();
-    for (const SimEvent& ev : sim.last_events()) {
-      contacts += ev.kind == SimEventKind::kCollisionBoat;
-      reached |= ev.kind == SimEventKind::kGotoReached;
-    }
-  }
+  const RunOutcome o = run_until(sim, SimEventKind::kGotoReached);
+  const bool reached = o.done;
   std::printf("goto a point two holding boats cover: reached %s at %.1f s, %.2f m from it\n",
               reached ? "yes" : "no", sim.time_s(), sim.kinematics(0).position_m.head<2>().norm());
   EXPECT_TRUE(reached) << "still going at " << sim.time_s() << " s";
-  EXPECT_EQ(contacts, 0);
+  EXPECT_EQ(o.boat_contacts, 0);
   // Arrived beside them: within the 2 m radius plus the two avoidance circles of the point.
   EXPECT_LT(sim.kinematics(0).position_m.head<2>().norm(), 2.0 + 2.0 * (0.56 + 1.0) + 0.5);
 }
