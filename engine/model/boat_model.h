@@ -137,6 +137,8 @@ struct ControlParams {
   double avoidance_time_horizon_s = 10.0;  // collisions further ahead are not avoided yet
   // A hull pinned against a shore backs off with the fan reversed (engine/sim/shore_back_off.h).
   bool shore_back_off = true;
+  // A boat about to touch another brakes with its fan (BoatController::brake_before_contact).
+  bool contact_brake = true;
 };
 
 struct BoatModel {

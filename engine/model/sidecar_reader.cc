@@ -226,6 +226,7 @@ void read_control(const YamlValue& v, ControlParams& c, DiagnosticSink& sink) {
   read_number(r, "avoidance_margin_m", c.avoidance_margin_m, kNonNegative);
   read_number(r, "avoidance_time_horizon_s", c.avoidance_time_horizon_s, kPositive);
   read_bool(r, "shore_back_off", c.shore_back_off);
+  read_bool(r, "contact_brake", c.contact_brake);
   r.finish();
   if (c.station_hysteresis_m >= c.station_radius_m) {
     sink.error(v.where(), "control.station_hysteresis_m (" + format_number(c.station_hysteresis_m) +

@@ -35,6 +35,16 @@ constexpr double kPivotMaxRate_radps = 0.8;
 constexpr double kPivotDecel_radps2 = 0.5;   // the yaw deceleration assumed with the fan off
 constexpr double kMinBearing_rad = 0.2;      // a point this close to the course is no pivot
 constexpr double kMinAvoidSpeed_mps = 1e-3;  // slowest velocity avoidance hands to the guidance
+// Braking before a contact: at the present ground velocities the hulls' circles, widened by
+// kBrakeMargin_m each, touch within kBrakeHorizon_s: the fan pushes along the bow against the
+// direction to the other boat, at kBrakeFan times the cosine between them.
+constexpr double kBrakeHorizon_s = 2.0;
+constexpr double kBrakeMargin_m = 0.25;
+constexpr double kBrakeFan = 0.6;
+constexpr double kBrakeMinCos = 0.3;
+// A boat that does not avoid lying on the course is passed this far outside the two avoidance
+// circles (pivot_turns).
+constexpr double kDetourMargin_m = 1.5;
 // Speed and turning.
 constexpr double kSpeedIntegralLimit = 0.3;  // fraction of full fan speed
 constexpr double kSpeedKi = 0.15;            // per (m/s s)
@@ -277,6 +287,7 @@ physics::ActuatorCommand BoatController::steer_pivot_turns(const physics::BoatKi
   // wanted ground velocity plus a correction of the ground-velocity error, with a bounded
   // integral that learns a steady cross-current. The fan then also takes off the skid. The
   // correction turns the bow at most kMaxCorrection_rad off the course, less at low speed.
+  course_d = detour_course(pos, to, course_d);
   const Vec2 v_ground = k.velocity_world_mps.head<2>();
   // The reactive avoidance layer may change the wanted velocity (collision_avoidance.h).
   const Vec2 v_des = avoid(Vec2(std::cos(course_d), std::sin(course_d)) * speed_mps, speed_mps);
@@ -316,6 +327,58 @@ physics::ActuatorCommand BoatController::pivot(const physics::BoatKinematics& k,
   return hard_over(pivot_burst(k, heading_d, 1.0) ? 1.0 : 0.0);
 }
 
+double BoatController::detour_course(const Vec2& pos, const Vec2& to, double course_d) const {
+  // A boat holding station on the way is an obstacle the velocity avoidance steers round only at
+  // the last moment, when the hull (which turns by pivots and skids) can no longer follow; so the
+  // course is laid beside it from afar.
+  if (mode_ != ControlMode::kPath && mode_ != ControlMode::kGoto) return course_d;
+  // Which boat is in the way, and on which side, by the straight line to the point (the line of
+  // sight's course swings with the cross-track error, and the side with it).
+  const double reach = (to - pos).norm();
+  if (reach < 1e-9) return course_d;
+  const Vec2 dir = (to - pos) / reach;
+  const AvoidanceNeighbour* in_way = nullptr;
+  double nearest = reach;
+  double cross = 0.0;
+  for (const AvoidanceNeighbour& n : avoidance_.neighbours) {
+    if (n.reciprocal) continue;
+    const Vec2 rel = n.body.position_m - pos;
+    const double along = rel.dot(dir);
+    const double off = dir.x() * rel.y() - dir.y() * rel.x();  // left of the course > 0
+    if (along <= 0.0 || along >= nearest ||
+        std::abs(off) >= n.body.radius_m + avoidance_.self.radius_m) {
+      continue;
+    }
+    in_way = &n;
+    nearest = along;
+    cross = off;
+  }
+  if (in_way == nullptr) return course_d;
+  // Pass it on the right (with it on the port side, as the avoidance's passing rule does), unless
+  // it lies clearly to the right already (by half the two circles); the other side where a shore
+  // leaves no room on that one, and no detour where neither has room.
+  const double clear = in_way->body.radius_m + avoidance_.self.radius_m;
+  const double first = cross < -0.5 * clear ? 1.0 : -1.0;
+  const Vec2 left(-dir.y(), dir.x());
+  for (const double side : {first, -first}) {
+    const Vec2 aim = in_way->body.position_m + left * (side * (clear + kDetourMargin_m));
+    if (room_beside(in_way->body.position_m, aim, avoidance_.self.radius_m)) {
+      return std::atan2(aim.y() - pos.y(), aim.x() - pos.x());
+    }
+  }
+  return course_d;
+}
+
+bool BoatController::room_beside(const Vec2& from, const Vec2& aim, double radius_m) const {
+  for (const ShoreSegment& shore : shores_) {
+    if (segments_intersect(from, aim, shore.a, shore.b) ||
+        distance_to_segment(aim, shore.a, shore.b) < radius_m) {
+      return false;
+    }
+  }
+  return true;
+}
+
 double BoatController::acceptance_radius(std::size_t i) const {
   // A point that a boat which does not avoid (holding station, drifting) covers -- a dock where
   // boats wait after their swap, a corner round an island where paths meet -- cannot be reached
@@ -328,6 +391,46 @@ double BoatController::acceptance_radius(std::size_t i) const {
     }
   }
   return r;
+}
+
+std::optional<physics::ActuatorCommand> BoatController::brake_before_contact(
+    const physics::BoatKinematics& k) const {
+  // The velocity avoidance asks for is one the hull reaches only over seconds: it skids, and a
+  // boat that turns away from another still slides on towards it. So where the velocities the
+  // boats have now meet soon, the fan takes way off instead of driving the turn.
+  AvoidanceBody self = avoidance_.self;
+  self.radius_m = self.hull_radius_m + kBrakeMargin_m;
+  const Vec2 bow(std::cos(k.yaw_rad), std::sin(k.yaw_rad));
+  double fraction = 0.0;
+  double best_cos = 0.0;
+  bool brake = false;
+  for (const AvoidanceNeighbour& n : avoidance_.neighbours) {
+    AvoidanceBody other = n.body;
+    other.radius_m = other.hull_radius_m + kBrakeMargin_m;
+    const Vec2 to_other = n.body.position_m - self.position_m;
+    const Vec2 closing = self.velocity_mps - n.body.velocity_mps;
+    const double dist = to_other.norm();
+    if (dist < 1e-9 || to_other.dot(closing) <= 0.0 ||
+        time_to_contact(self, other, kBrakeHorizon_s) < 0.0) {
+      continue;
+    }
+    // Thrust along the bow against the direction to the other boat, the more the better the bow
+    // is aligned with it (a bow across it brakes little either way).
+    const double cos_bow = bow.dot(to_other / dist);
+    if (std::abs(cos_bow) < kBrakeMinCos) continue;  // the bow across: the steering's business
+    const double along = cos_bow > 0.0 ? -kBrakeFan : kBrakeFan;
+    if (!brake || std::abs(cos_bow) > best_cos) {
+      fraction = along;
+      best_cos = std::abs(cos_bow);
+    }
+    brake = true;
+  }
+  if (!brake) return std::nullopt;
+  physics::ActuatorCommand cmd;  // servo centred: the thrust along the bow
+  cmd.fan_fraction[0] = fraction;
+  if (model_.actuators.layout == model::ActuatorLayout::kDifferential)
+    cmd.fan_fraction[1] = fraction;
+  return cmd;
 }
 
 bool BoatController::pivot_burst(const physics::BoatKinematics& k, double heading_d,
@@ -490,7 +593,9 @@ physics::ActuatorCommand BoatController::update(const physics::BoatKinematics& k
       } else if (model_.control.guidance == model::Guidance::kPivotTurns) {
         speed = corner_speed(pos, speed);
       }
-      return steer(k, segment_start_, path_[next_], speed, dt_s);
+      const physics::ActuatorCommand cmd = steer(k, segment_start_, path_[next_], speed, dt_s);
+      if (!model_.control.contact_brake) return cmd;
+      return brake_before_contact(k).value_or(cmd);
     }
     case ControlMode::kStationKeep: {
       const double d = (target_ - pos).norm();

@@ -103,6 +103,16 @@ class BoatController {
   // Within what distance point `i` of the path counts as reached: the command's radius, widened
   // by the two avoidance circles where a boat that does not avoid (holding, drifting) covers it.
   double acceptance_radius(std::size_t i) const;
+  // The avoidance's last reflex: a command that brakes when the boat's present ground velocity
+  // meets another boat within kBrakeHorizon_s (the hull takes seconds to answer a new velocity),
+  // or nothing.
+  std::optional<physics::ActuatorCommand> brake_before_contact(
+      const physics::BoatKinematics& k) const;
+  // The course `course_d` from `pos` towards `to`, or, where a boat that does not avoid (holding
+  // station, drifting) lies across it short of `to`, the course to a point beside that boat.
+  double detour_course(const Vec2& pos, const Vec2& to, double course_d) const;
+  // Whether the water from `from` to `aim` crosses no shore and leaves `radius_m` round `aim`.
+  bool room_beside(const Vec2& from, const Vec2& aim, double radius_m) const;
   // Whether a turn on the spot to `heading_d` gives a full-thrust burst now: the bow turning
   // slower than it can still stop by, and the hull nearly at rest (its surge along the thrust,
   // `thrust_sign` +1 forward, -1 reversed, below the pivot's limit).

@@ -45,6 +45,7 @@ struct AvoidanceBody {
   Vec2 position_m{0.0, 0.0};
   Vec2 velocity_mps{0.0, 0.0};
   double radius_m = 0.0;  // collision circle (the collision box's bounding circle plus a margin)
+  double hull_radius_m = 0.0;  // the collision box's bounding circle alone
 };
 
 struct AvoidanceNeighbour {

@@ -229,7 +229,8 @@ void Simulation::set_avoidance_inputs(const std::vector<physics::BoatKinematics>
     body.position_m =
         k.position_m.head<2>() + Vec2(cy * c.x() - sy * c.y(), sy * c.x() + cy * c.y());
     body.velocity_mps = k.velocity_world_mps.head<2>();
-    body.radius_m = 0.5 * m.collision_box_m.head<2>().norm() + m.control.avoidance_margin_m;
+    body.hull_radius_m = 0.5 * m.collision_box_m.head<2>().norm();
+    body.radius_m = body.hull_radius_m + m.control.avoidance_margin_m;
     bodies.push_back(body);
   }
   for (std::size_t i = 0; i < boats_.size(); ++i) {

@@ -73,3 +73,4 @@ control:
   avoidance_margin_m: 1.0
   avoidance_time_horizon_s: 10.0
   shore_back_off: true  # pinned against a shore: back off with the fan reversed (docs/physics.md)
+  contact_brake: true   # about to touch another boat: brake with the fan (docs/physics.md)

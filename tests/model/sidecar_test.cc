@@ -177,6 +177,16 @@ TEST(Sidecar, ShoreBackOffIsABool) {
             "got 'sometimes'");
 }
 
+TEST(Sidecar, ContactBrakeIsABool) {
+  BoatModel m;
+  EXPECT_TRUE(m.control.contact_brake);
+  EXPECT_EQ(errors("control:\n  contact_brake: false\n", &m), "ok");
+  EXPECT_FALSE(m.control.contact_brake);
+  EXPECT_EQ(errors("control:\n  contact_brake: 2\n"),
+            "models/boat/boat.yaml:2:18: error: control.contact_brake must be true or false, "
+            "got '2'");
+}
+
 TEST(Sidecar, TimesRatesAndChoicesAreChecked) {
   EXPECT_EQ(errors("battery:\n  interval_s: 1e300\n"),
             "models/boat/boat.yaml:2:15: error: battery.interval_s must be <= 1e+07, got 1e+300\n"

@@ -1,7 +1,8 @@
 // Boat-boat avoidance in the loop (physics, controllers, ORCA): two boats head-on and two crossing
 // at 90 degrees pass without contact with avoidance on, and collide with it off (so the tests can
-// fail); a boat holding station on a track is passed, and boats holding on a goto's point are
-// arrived beside; both fidelities.
+// fail); a boat holding station on a track is passed outside the avoidance circles, on the side
+// with room where a shore is near, and boats holding on a goto's point are arrived beside; both
+// fidelities.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -54,9 +55,11 @@ Encounter run_pair(Fidelity fidelity, bool avoidance, const Vec2& a0, const Vec2
   return e;
 }
 
-// Steps `sim` until a `until` event or `limit_s`, counting boat-boat contacts on the way.
+// Steps `sim` until a `until` event or `limit_s`, counting contacts on the way.
 struct RunOutcome {
   int boat_contacts = 0;
+  int shore_contacts = 0;
+  double closest_m = 1e9;  // boat 0's smallest centre distance to another boat
   bool done = false;
 };
 
@@ -65,8 +68,14 @@ RunOutcome run_until(Simulation& sim, SimEventKind until, double limit_s = 120.0
   const auto limit = static_cast<Tick>(limit_s / sim.dt_s());
   while (!o.done && sim.tick() < limit) {
     sim.step();
+    for (int b = 1; b < sim.boat_count(); ++b) {
+      o.closest_m = std::min(
+          o.closest_m,
+          (sim.kinematics(0).position_m.head<2>() - sim.kinematics(b).position_m.head<2>()).norm());
+    }
     for (const SimEvent& ev : sim.last_events()) {
       o.boat_contacts += ev.kind == SimEventKind::kCollisionBoat;
+      o.shore_contacts += ev.kind == SimEventKind::kCollisionShore;
       o.done |= ev.kind == until;
     }
   }
@@ -98,7 +107,9 @@ TEST_P(Avoidance, CrossingBoatsPassWithoutContact) {
 }
 
 TEST_P(Avoidance, ABoatHoldingStationIsPassed) {
-  // Bravo holds station on alpha's track: alpha (the only avoider) goes round it.
+  // Bravo holds station on alpha's track: alpha (the only avoider) goes round it, on a course laid
+  // beside it from afar, so that it stays outside the two avoidance circles (1.56 m each; steering
+  // round at the last moment, as the velocity avoidance alone does, it came within 2.9 m).
   world::ScenarioSpec s = open_scenario(2, GetParam(), 400.0);
   s.boats[0].position_m = {-40.0, 0.0};
   s.boats[1].position_m = {0.0, 0.0};
@@ -107,7 +118,26 @@ TEST_P(Avoidance, ABoatHoldingStationIsPassed) {
   sim.station_keep(1, {0.0, 0.0}, 3.0);
   const RunOutcome o = run_until(sim, SimEventKind::kPathCompleted);
   EXPECT_EQ(o.boat_contacts, 0);
-  EXPECT_TRUE(o.done);
+  EXPECT_TRUE(o.done) << "still going at " << sim.time_s() << " s";
+  std::printf("a boat holding station on the track: passed %.2f m from it\n", o.closest_m);
+  EXPECT_GT(o.closest_m, 2.0 * (0.56 + 1.0));
+}
+
+TEST_P(Avoidance, ABoatHoldingStationBesideAShoreIsPassedOnItsOpenSide) {
+  // The same with a shore 3.5 m to the right of the track: passing bravo on the right (the
+  // passing rule's side) would take alpha onto it, so it passes on the left.
+  world::ScenarioSpec s = open_scenario(2, GetParam(), 400.0);
+  s.world.water.points = {{-200.0, -3.5}, {200.0, -3.5}, {200.0, 200.0}, {-200.0, 200.0}};
+  s.boats[0].position_m = {-40.0, 0.0};
+  s.boats[1].position_m = {0.0, 0.0};
+  Simulation sim(s, default_models(s));
+  sim.follow_path(0, {{40.0, 0.0}}, 1.5, 2.0);
+  sim.station_keep(1, {0.0, 0.0}, 3.0);
+  const RunOutcome o = run_until(sim, SimEventKind::kPathCompleted);
+  EXPECT_TRUE(o.done) << "still going at " << sim.time_s() << " s";
+  EXPECT_EQ(o.boat_contacts, 0);
+  EXPECT_EQ(o.shore_contacts, 0);
+  EXPECT_GT(o.closest_m, 2.0 * 0.56);
 }
 
 TEST_P(Avoidance, APointCoveredByBoatsHoldingStationCountsAsReachedBesideThem) {
