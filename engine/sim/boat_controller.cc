@@ -402,8 +402,7 @@ std::optional<physics::ActuatorCommand> BoatController::brake_before_contact(
   self.radius_m = self.hull_radius_m + kBrakeMargin_m;
   const Vec2 bow(std::cos(k.yaw_rad), std::sin(k.yaw_rad));
   double fraction = 0.0;
-  double best_cos = 0.0;
-  bool brake = false;
+  double aligned = 0.0;  // |cosine| between the bow and the boat braked for; 0: none
   for (const AvoidanceNeighbour& n : avoidance_.neighbours) {
     AvoidanceBody other = n.body;
     other.radius_m = other.hull_radius_m + kBrakeMargin_m;
@@ -414,22 +413,19 @@ std::optional<physics::ActuatorCommand> BoatController::brake_before_contact(
         time_to_contact(self, other, kBrakeHorizon_s) < 0.0) {
       continue;
     }
-    // Thrust along the bow against the direction to the other boat, the more the better the bow
-    // is aligned with it (a bow across it brakes little either way).
+    // The fan along the bow, away from the other boat. With the bow across the line to it the fan
+    // can do little either way: the steering's command stays. Of several, the best aligned one.
     const double cos_bow = bow.dot(to_other / dist);
-    if (std::abs(cos_bow) < kBrakeMinCos) continue;  // the bow across: the steering's business
-    const double along = cos_bow > 0.0 ? -kBrakeFan : kBrakeFan;
-    if (!brake || std::abs(cos_bow) > best_cos) {
-      fraction = along;
-      best_cos = std::abs(cos_bow);
-    }
-    brake = true;
+    if (std::abs(cos_bow) < kBrakeMinCos || std::abs(cos_bow) <= aligned) continue;
+    aligned = std::abs(cos_bow);
+    fraction = cos_bow > 0.0 ? -kBrakeFan : kBrakeFan;
   }
-  if (!brake) return std::nullopt;
+  if (aligned == 0.0) return std::nullopt;
   physics::ActuatorCommand cmd;  // servo centred: the thrust along the bow
   cmd.fan_fraction[0] = fraction;
-  if (model_.actuators.layout == model::ActuatorLayout::kDifferential)
+  if (model_.actuators.layout == model::ActuatorLayout::kDifferential) {
     cmd.fan_fraction[1] = fraction;
+  }
   return cmd;
 }
 
