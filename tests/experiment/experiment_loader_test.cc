@@ -3,6 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <filesystem>
+
 #include "engine/experiment/jobs.h"
 #include "tests/support/source_paths.h"
 #include "tests/support/temp_dir.h"
@@ -155,6 +158,25 @@ TEST(ExperimentLoader, OverridesAreCheckedWhereTheyAreWritten) {
                "e.yaml:7:53: error: mission.locations.random must be between 1 and 10000, got -4");
   std::string set = experiment("set: [1, 2]\n");
   expect_error(set, "e.yaml:17:6: error: set must be a mapping of key.path: value");
+}
+
+TEST(ShippedExperiments, EveryOneLoadsWithEveryScenarioItRuns) {
+  // experiments/*.yaml: the thesis' tables and their variants. Each loads strictly, and the
+  // scenario of every configuration x condition loads with its overrides (check_scenarios), so a
+  // renamed key or a moved scenario is caught here, not at the start of a long sweep.
+  std::vector<std::filesystem::path> files;
+  for (const auto& entry :
+       std::filesystem::directory_iterator(test_support::source_dir() + "/experiments")) {
+    if (entry.path().extension() == ".yaml") files.push_back(entry.path());
+  }
+  std::sort(files.begin(), files.end());
+  ASSERT_GE(files.size(), 5U) << "table5_1 .. table5_4 and table5_3_passage";
+  for (const auto& f : files) {
+    SCOPED_TRACE(f.string());
+    const ExperimentSpec e = load_experiment(f.string());
+    EXPECT_NO_THROW(check_scenarios(e));
+    EXPECT_FALSE(all_jobs(e).empty());
+  }
 }
 
 }  // namespace
