@@ -32,6 +32,8 @@ constexpr double kPivotExit_rad = 0.25;
 constexpr double kPivotMaxSurge_mps = 0.7;
 constexpr double kPivotMaxSpeed_mps = 0.9;  // surge and sway together
 constexpr double kPivotMaxRate_radps = 0.8;
+constexpr double kPivotSwitchSurge_mps = 0.3;
+constexpr double kPivotAsternFrom_m = 8.0;
 constexpr double kPivotDecel_radps2 = 0.5;   // the yaw deceleration assumed with the fan off
 constexpr double kMinBearing_rad = 0.2;      // a point this close to the course is no pivot
 constexpr double kMinAvoidSpeed_mps = 1e-3;  // slowest velocity avoidance hands to the guidance
@@ -42,6 +44,8 @@ constexpr double kBrakeHorizon_s = 2.0;
 constexpr double kBrakeMargin_m = 0.25;
 constexpr double kBrakeFan = 0.6;
 constexpr double kBrakeMinCos = 0.3;
+constexpr double kEscapeOpening_mps = 0.2;
+constexpr double kEscapeBeyond_m = 1.0;
 // A boat that does not avoid lying on the course is passed this far outside the two avoidance
 // circles (pivot_turns).
 constexpr double kDetourMargin_m = 1.5;
@@ -316,15 +320,21 @@ physics::ActuatorCommand BoatController::steer_pivot_turns(const physics::BoatKi
       bearing > kMinBearing_rad &&
       to_point.norm() < 2.0 * kTurnRadius_m * std::sin(std::min(bearing, 0.5 * M_PI));
   update_turn_side(err, std::abs(err) > kPivotEnter_rad || inside_circle, kPivotExit_rad);
-  if (pivot_side_ != 0.0) return pivot(k, heading_d);
+  if (pivot_side_ == 0.0) turn_thrust_sign_ = 1.0;
+  if (pivot_side_ != 0.0) return pivot(k, heading_d, to_point.norm() > kPivotAsternFrom_m);
   return actuate(k, heading_d, speed_mps, dt_s);
 }
 
-physics::ActuatorCommand BoatController::pivot(const physics::BoatKinematics& k,
-                                               double heading_d) const {
+physics::ActuatorCommand BoatController::pivot(const physics::BoatKinematics& k, double heading_d,
+                                               bool astern) {
   // The side is kept for the whole turn: a wanted heading that moves through the stern would
   // otherwise turn the bow back and forth.
-  return hard_over(pivot_burst(k, heading_d, 1.0) ? 1.0 : 0.0);
+  const double surge = k.velocity_body_mps.x();
+  if (astern && surge > kPivotSwitchSurge_mps) turn_thrust_sign_ = -1.0;
+  if (!astern || surge < -kPivotSwitchSurge_mps) turn_thrust_sign_ = 1.0;
+  const double fraction = pivot_burst(k, heading_d, turn_thrust_sign_) ? 1.0 : 0.0;
+  return turn_thrust_sign_ > 0.0 ? hard_over(fraction)
+                                 : astern_turn_command(model_.actuators, pivot_side_, fraction);
 }
 
 double BoatController::detour_course(const Vec2& pos, const Vec2& to, double course_d) const {
@@ -409,10 +419,14 @@ std::optional<physics::ActuatorCommand> BoatController::brake_before_contact(
     const Vec2 to_other = n.body.position_m - self.position_m;
     const Vec2 closing = self.velocity_mps - n.body.velocity_mps;
     const double dist = to_other.norm();
-    if (dist < 1e-9 || to_other.dot(closing) <= 0.0 ||
-        time_to_contact(self, other, kBrakeHorizon_s) < 0.0) {
-      continue;
-    }
+    // Closing on it soon, or (a boat that does not avoid) already inside the two avoidance
+    // circles and not getting away from it: a current that carries both keeps them together.
+    const bool soon =
+        to_other.dot(closing) > 0.0 && time_to_contact(self, other, kBrakeHorizon_s) >= 0.0;
+    const bool stuck = (!n.reciprocal || mode_ == ControlMode::kStationKeep) &&
+                       dist < n.body.radius_m + avoidance_.self.radius_m + kEscapeBeyond_m &&
+                       -to_other.dot(closing) < kEscapeOpening_mps * dist;
+    if (dist < 1e-9 || (!soon && !stuck)) continue;
     // The fan along the bow, away from the other boat. With the bow across the line to it the fan
     // can do little either way: the steering's command stays. Of several, the best aligned one.
     const double cos_bow = bow.dot(to_other / dist);
@@ -508,10 +522,9 @@ physics::ActuatorCommand BoatController::fan_command(double frac, double turn,
 }
 
 Vec2 BoatController::avoid(const Vec2& v_des, double& speed_mps) const {
-  if ((mode_ != ControlMode::kPath && mode_ != ControlMode::kGoto) ||
-      avoidance_.neighbours.empty()) {
-    return v_des;
-  }
+  const bool moving = mode_ == ControlMode::kPath || mode_ == ControlMode::kGoto ||
+                      (mode_ == ControlMode::kStationKeep && station_on_);
+  if (!moving || avoidance_.neighbours.empty()) return v_des;
   Vec2 v = safe_velocity(avoidance_, v_des);
   if (v == v_des) return v_des;  // nothing in the way: speed_mps stays as it was, bit for bit
   // Told to stop: keep the bow along the wanted track (a heading from a zero vector is arbitrary).
@@ -639,7 +652,9 @@ physics::ActuatorCommand BoatController::update(const physics::BoatKinematics& k
         events.push_back({ControlEventKind::kStationReleased, 0});
       }
       if (!station_on_) return {};
-      return hold(k);
+      const physics::ActuatorCommand cmd = hold(k);
+      if (!model_.control.contact_brake) return cmd;
+      return brake_before_contact(k).value_or(cmd);
     }
   }
   return {};
@@ -733,6 +748,10 @@ physics::ActuatorCommand BoatController::hold(const physics::BoatKinematics& k) 
   const double d = to_target.norm();
   Vec2 v_des = kHoldPositionGain_ps * to_target;
   if (v_des.norm() > kHoldMaxSpeed_mps) v_des *= kHoldMaxSpeed_mps / v_des.norm();
+  // With the motors on the hold avoids the other boats as the path follower does (a transit to a
+  // far point would otherwise cross their tracks blind).
+  double hold_speed = v_des.norm();
+  v_des = avoid(v_des, hold_speed);
   const bool current = drift_mps_.norm() > kMinDrift_mps;
   const Vec2 drift = current ? drift_mps_ : Vec2::Zero();
   const Vec2 v_ground = k.velocity_world_mps.head<2>();

@@ -98,14 +98,16 @@ class BoatController {
                                                  const Vec2& to, double speed_mps, double dt_s);
   physics::ActuatorCommand steer_pivot_turns(const physics::BoatKinematics& k, const Vec2& from,
                                              const Vec2& to, double speed_mps, double dt_s);
-  // Turning nearly on the spot towards `heading_d` (see steer()).
-  physics::ActuatorCommand pivot(const physics::BoatKinematics& k, double heading_d) const;
+  // Turning nearly on the spot towards `heading_d` (see steer()); `astern`: with the fan reversed
+  // (servo the other way) while the hull surges ahead, so the turn makes no way.
+  physics::ActuatorCommand pivot(const physics::BoatKinematics& k, double heading_d,
+                                 bool astern = false);
   // Within what distance point `i` of the path counts as reached: the command's radius, widened
   // by the two avoidance circles where a boat that does not avoid (holding, drifting) covers it.
   double acceptance_radius(std::size_t i) const;
   // The avoidance's last reflex: a command that brakes when the boat's present ground velocity
   // meets another boat within kBrakeHorizon_s (the hull takes seconds to answer a new velocity),
-  // or nothing.
+  // or that stands off a boat it lies too close to without getting away; or nothing.
   std::optional<physics::ActuatorCommand> brake_before_contact(
       const physics::BoatKinematics& k) const;
   // The course `course_d` from `pos` towards `to`, or, where a boat that does not avoid (holding

@@ -50,9 +50,10 @@ struct AvoidanceBody {
 
 struct AvoidanceNeighbour {
   AvoidanceBody body;
-  // True when the neighbour avoids too (it follows a path with avoidance on): each boat then takes
-  // half of the avoiding (ORCA's reciprocity). False (station keeping, idle, drifting, capsized,
-  // or avoidance off): an obstacle moving at its velocity, avoided by this boat alone.
+  // True when the neighbour avoids too (it follows a path, or holds station with its motors on,
+  // with avoidance on): each boat then takes half of the avoiding (ORCA's reciprocity). False
+  // (coasting to learn the drift, idle, drifting, capsized, or avoidance off): an obstacle moving
+  // at its velocity, avoided by this boat alone.
   bool reciprocal = false;
 };
 

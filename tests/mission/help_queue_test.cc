@@ -20,8 +20,11 @@ using testing::MissionRecorder;
 
 const std::string kRoot = test_support::source_dir();
 
-// Two boats with identical batteries that reach their critical level after 0.5 m (once: after the
+// Two boats with identical batteries that reach their critical level after 0.2 m (once: after the
 // swap they have 700 m to go), each far from its own dock; `help_queue` is the mission's value.
+// Each starts facing its first location, so both cover the 0.2 m in the first battery interval
+// (a turn on the spot first moves a hull a few centimetres at a time, and where two such turns
+// cross 0.2 m depends on the last bits of their positions and on the battery noise).
 std::string two_boat_scenario(const std::string& help_queue, double duration_s = 240) {
   const std::string model = kRoot + "/models/airboat/airboat.urdf";
   std::string text =
@@ -32,9 +35,10 @@ std::string two_boat_scenario(const std::string& help_queue, double duration_s =
       "  locations: [[60, 60], [180, 180]]\n"
       "boats: [{name: a, model: ";
   text += model;
-  text += ", position: [60, 20], battery_fraction: 0.3005},\n        {name: b, model: ";
+  text +=
+      ", position: [60, 20], yaw_deg: 90, battery_fraction: 0.3002},\n        {name: b, model: ";
   text += model;
-  text += ", position: [180, 220], yaw_deg: 180, battery_fraction: 0.3005}]\n";
+  text += ", position: [180, 220], yaw_deg: -90, battery_fraction: 0.3002}]\n";
   text += "sim: {fidelity: planar, seed: 6, duration_s: ";
   text += std::to_string(duration_s);
   text += "}\nmission:\n  plan: ";

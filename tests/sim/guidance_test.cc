@@ -3,8 +3,9 @@
 // distance travelled (the summary's path_x) and the turning (turn_x) stay within the bounds below,
 // and a point abeam and close (inside the turning circle) is reached by a turn on the spot.
 // The bounds are what this guidance achieves with a margin, not issue 14's aim (path_x <= 1.15,
-// turn_x <= 1.5), which it misses on turning (about 2-2.7 here); the default velocity-vector
-// guidance never completes the square (it orbits its second corner) and turns 5.3x on the hairpin.
+// turn_x <= 1.5), which it misses on turning (about 1.75-1.9 here, with the turns on the spot
+// that reverse the fan; 2-2.7 with forward bursts only); the velocity-vector guidance never
+// completes the square (it orbits its second corner) and turns 5.3x on the hairpin.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -27,8 +28,10 @@ struct Followed {
   PathTrackingTotals totals;
 };
 
-constexpr double kMaxPathX = 1.35;
-constexpr double kMaxTurnX = 3.0;
+constexpr double kMaxPathX = 1.30;
+constexpr double kMaxTurnX = 2.2;
+// A point close abeam is turned to with forward bursts only (docs/physics.md): 2.6 here.
+constexpr double kMaxAbeamTurnX = 3.0;
 
 Followed follow(world::ScenarioSpec s, std::vector<Vec2> path, double limit_s) {
   s.sim.guidance = world::PathGuidance::kPivotTurns;
@@ -90,7 +93,7 @@ TEST_P(Guidance, PointAbeamIsReachedWithoutOrbiting) {
   s.boats[0].yaw_rad = 0.0;
   const Followed f = follow(s, {{0.0, 4.5}}, 120.0);
   ASSERT_TRUE(f.completed) << "the point abeam was not reached in 120 s";
-  EXPECT_LE(turning_ratio(f.totals), kMaxTurnX);
+  EXPECT_LE(turning_ratio(f.totals), kMaxAbeamTurnX);
   EXPECT_LE(f.seconds, 30.0);
 }
 
