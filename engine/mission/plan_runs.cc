@@ -30,7 +30,8 @@ spn::ProxyId PlanRuns::add_proxy(RunIndex run, BoatIndex boat, const std::string
 bool PlanRuns::active(RunIndex run) const {
   if (!contains(run)) return false;
   const PlanRun& r = at(run);
-  return r.mission != 0 && r.runtime->status(r.mission) == spn::InstanceStatus::kRunning;
+  return r.starting ||
+         (r.mission != 0 && r.runtime->status(r.mission) == spn::InstanceStatus::kRunning);
 }
 
 bool PlanRuns::completed(RunIndex run) const {

@@ -18,7 +18,10 @@ struct PlanRun {
   std::string label;
   std::shared_ptr<const spn::PlanLibrary> library;
   std::unique_ptr<spn::Runtime> runtime;
-  spn::InstanceId mission = 0;        // 0 before its mission starts
+  spn::InstanceId mission = 0;  // 0 before its mission starts
+  // While its runtime's start() runs: the mission's first outputs are handled then, before
+  // `mission` is known, and replies to them (a path already done) must not be dropped.
+  bool starting = false;
   std::vector<BoatIndex> proxy_boat;  // by ProxyId
   bool finished = false;              // its current mission is over and was reported
 };

@@ -3,8 +3,12 @@
 // second boat is seen inside), and the plan ends only when every boat has finished its path.
 #include <gtest/gtest.h>
 
+#include <map>
+#include <string>
+
 #include "engine/core/geometry.h"
 #include "tests/mission/mission_test_util.h"
+#include "tests/support/source_paths.h"
 
 namespace flotilla::mission {
 namespace {
@@ -85,6 +89,40 @@ TEST(MissionDanger, OneBoatAtATimeMovesInsideAndThePlanWaitsForAll) {
   for (std::size_t i = 0; i < mission.visit_counts().size(); ++i) {
     EXPECT_EQ(mission.visit_counts()[i], 1) << "location " << i;
   }
+}
+
+TEST(MissionDanger, ABoatInsideWhosePathIsDoneLetsTheStandardTraverseGoOn) {
+  // The standard model's traverse plan, started at the incident, tells the boats inside to resume
+  // their paths one at a time. A boat that had finished its path there (holding at its last
+  // point) answers "path completed" at once, while the new run is still starting. That answer
+  // used to be dropped (the run did not count as running before start() returned): the plan waited
+  // for the boat for ever and the run went on to its 3600 s with 22 of 30 locations visited.
+  // experiments/scenarios/danger_passage_b5.yaml, seed 2, 30 locations, 3 boats inside.
+  RunOverrides o;
+  o.seed = 2;
+  o.set.add_assignment("mission.locations.random=30");
+  o.set.add_assignment("mission.incidents.dangerous_area.boats_inside=3");
+  o.set.add_assignment("mission.plan=" + test_support::source_dir() + "/plans/clv_standard.yaml");
+  o.set.add_assignment("mission.execution=standard");
+  ScenarioRun run(test_support::source_dir() + "/experiments/scenarios/danger_passage_b5.yaml", o);
+  MissionRecorder rec;
+  run.add_observer(&rec);
+  const sim::EndReason end = run.run_to_end();
+  // The case is the one described: when the incident began a boat had finished its path.
+  const double incident_s = rec.first_incident(sim::IncidentKind::kDangerousArea);
+  ASSERT_GE(incident_s, 0.0) << "no dangerous-area incident";
+  std::map<std::string, sim::BoatMissionState> state;
+  for (const auto& c : rec.of<sim::BoatStateChanged>()) {
+    if (c.time_s < incident_s) state[c.record.boat] = c.record.state;
+  }
+  const MissionStats s = run.mission()->stats();
+  ASSERT_FALSE(s.inside_at_intervention.empty());
+  ASSERT_EQ(s.inside_at_intervention.front(), 3);
+  int holding = 0;
+  for (const auto& [boat, st] : state) holding += st == sim::BoatMissionState::kHolding;
+  ASSERT_GE(holding, 1) << "no boat had finished its path when the incident began";
+  EXPECT_EQ(end.text(), "plan_completed");
+  EXPECT_EQ(s.locations_visited, 30);
 }
 
 }  // namespace
