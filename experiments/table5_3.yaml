@@ -33,7 +33,7 @@ first_seed: 1
 # only: dangerous_area.count 1) intervention found exactly the level's number of boats inside.
 # Others are re-drawn from the spare seeds (docs/experiments.md); 3 boats all inside at once is
 # the rarest case, hence the many spare seeds.
-spare_seeds: 15
+spare_seeds: 25
 keep: {metric: first_inside, equals_level_of: boats_inside}
 gains:
   - {name: time, metric: completion_time_s, standard: std, interrupt: int}
