@@ -81,9 +81,7 @@ void MissionRun::restart_main() {
   if (run_active(kMainRun)) {
     throw std::logic_error("MissionRun::restart_main: the plan is still running");
   }
-  r.starting = true;
-  r.mission = r.runtime->start();
-  r.starting = false;
+  r.start_mission();
   r.finished = false;
   ++plan_starts_;
   announce_conditions(kMainRun);
@@ -108,9 +106,7 @@ RunIndex MissionRun::start_resolution(ResolutionPlan plan, const std::vector<Boa
     for (BoatIndex b : boats) mission_of(b).recharge_run = run;
   }
   PlanRun& r = runs_.at(run);
-  r.starting = true;
-  r.mission = r.runtime->start();
-  r.starting = false;
+  r.start_mission();
   announce_conditions(run);
   record_plan_status(r, sim::PlanRunStatus::kRunning);
   return run;

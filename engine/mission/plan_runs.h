@@ -24,6 +24,13 @@ struct PlanRun {
   bool starting = false;
   std::vector<BoatIndex> proxy_boat;  // by ProxyId
   bool finished = false;              // its current mission is over and was reported
+
+  // Starts a new mission of the runtime's root plan (`starting` while it runs).
+  void start_mission() {
+    starting = true;
+    mission = runtime->start();
+    starting = false;
+  }
 };
 
 class PlanRuns {

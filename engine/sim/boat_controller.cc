@@ -38,8 +38,10 @@ constexpr double kPivotDecel_radps2 = 0.5;   // the yaw deceleration assumed wit
 constexpr double kMinBearing_rad = 0.2;      // a point this close to the course is no pivot
 constexpr double kMinAvoidSpeed_mps = 1e-3;  // slowest velocity avoidance hands to the guidance
 // Braking before a contact: at the present ground velocities the hulls' circles, widened by
-// kBrakeMargin_m each, touch within kBrakeHorizon_s: the fan pushes along the bow against the
-// direction to the other boat, at kBrakeFan times the cosine between them.
+// kBrakeMargin_m each, touch within kBrakeHorizon_s; or the boat lies within the two avoidance
+// circles and kEscapeBeyond_m of the other and does not get away from it at kEscapeOpening_mps.
+// The fan pushes at kBrakeFan along the bow, away from the other boat, when the bow's cosine to
+// it is at least kBrakeMinCos either way.
 constexpr double kBrakeHorizon_s = 2.0;
 constexpr double kBrakeMargin_m = 0.25;
 constexpr double kBrakeFan = 0.6;
@@ -408,6 +410,7 @@ std::optional<physics::ActuatorCommand> BoatController::brake_before_contact(
   // The velocity avoidance asks for is one the hull reaches only over seconds: it skids, and a
   // boat that turns away from another still slides on towards it. So where the velocities the
   // boats have now meet soon, the fan takes way off instead of driving the turn.
+  if (!model_.control.contact_brake) return std::nullopt;
   AvoidanceBody self = avoidance_.self;
   self.radius_m = self.hull_radius_m + kBrakeMargin_m;
   const Vec2 bow(std::cos(k.yaw_rad), std::sin(k.yaw_rad));
@@ -522,9 +525,7 @@ physics::ActuatorCommand BoatController::fan_command(double frac, double turn,
 }
 
 Vec2 BoatController::avoid(const Vec2& v_des, double& speed_mps) const {
-  const bool moving = mode_ == ControlMode::kPath || mode_ == ControlMode::kGoto ||
-                      (mode_ == ControlMode::kStationKeep && station_on_);
-  if (!moving || avoidance_.neighbours.empty()) return v_des;
+  if (!under_control() || avoidance_.neighbours.empty()) return v_des;
   Vec2 v = safe_velocity(avoidance_, v_des);
   if (v == v_des) return v_des;  // nothing in the way: speed_mps stays as it was, bit for bit
   // Told to stop: keep the bow along the wanted track (a heading from a zero vector is arbitrary).
@@ -603,7 +604,6 @@ physics::ActuatorCommand BoatController::update(const physics::BoatKinematics& k
         speed = corner_speed(pos, speed);
       }
       const physics::ActuatorCommand cmd = steer(k, segment_start_, path_[next_], speed, dt_s);
-      if (!model_.control.contact_brake) return cmd;
       return brake_before_contact(k).value_or(cmd);
     }
     case ControlMode::kStationKeep: {
@@ -653,7 +653,6 @@ physics::ActuatorCommand BoatController::update(const physics::BoatKinematics& k
       }
       if (!station_on_) return {};
       const physics::ActuatorCommand cmd = hold(k);
-      if (!model_.control.contact_brake) return cmd;
       return brake_before_contact(k).value_or(cmd);
     }
   }

@@ -81,6 +81,12 @@ class BoatController {
   std::vector<Vec2> remaining_path() const;
   std::size_t next_waypoint() const { return next_; }
   bool station_motors_on() const { return station_on_; }
+  // The controller drives the boat: following a path, going to a point, or holding station with
+  // the motors on (not coasting to learn the drift, not idle). Such a boat avoids the others.
+  bool under_control() const {
+    return mode_ == ControlMode::kPath || mode_ == ControlMode::kGoto ||
+           (mode_ == ControlMode::kStationKeep && station_on_);
+  }
   const Vec2& target() const { return target_; }
   // Distance and turning while following paths, against what the paths require.
   const PathTrackingTotals& tracking() const { return tracking_.totals(); }

@@ -209,11 +209,8 @@ void Simulation::apply_due_commands() {
 
 bool Simulation::avoids(std::size_t boat) const {
   const BoatRuntime& b = boats_[boat];
-  const ControlMode m = b.controller.mode();
-  // Holding station with the motors on counts too (a boat coasting to learn the drift does not).
   return scenario_.sim.avoidance && b.model->control.avoidance && !b.stats.out_of_run() &&
-         (m == ControlMode::kPath || m == ControlMode::kGoto ||
-          (m == ControlMode::kStationKeep && b.controller.station_motors_on()));
+         b.controller.under_control();
 }
 
 void Simulation::set_avoidance_inputs(const std::vector<physics::BoatKinematics>& ks) {

@@ -167,24 +167,23 @@ TEST(Sidecar, GuidanceIsAChoice) {
             "models/boat/boat.yaml:2:20: error: control.los_lookahead_m must be > 0, got 0");
 }
 
-TEST(Sidecar, ShoreBackOffIsABool) {
-  BoatModel m;
-  EXPECT_TRUE(m.control.shore_back_off);
-  EXPECT_EQ(errors("control:\n  shore_back_off: false\n", &m), "ok");
-  EXPECT_FALSE(m.control.shore_back_off);
-  EXPECT_EQ(errors("control:\n  shore_back_off: sometimes\n"),
-            "models/boat/boat.yaml:2:19: error: control.shore_back_off must be true or false, "
-            "got 'sometimes'");
-}
-
-TEST(Sidecar, ContactBrakeIsABool) {
-  BoatModel m;
-  EXPECT_TRUE(m.control.contact_brake);
-  EXPECT_EQ(errors("control:\n  contact_brake: false\n", &m), "ok");
-  EXPECT_FALSE(m.control.contact_brake);
-  EXPECT_EQ(errors("control:\n  contact_brake: 2\n"),
-            "models/boat/boat.yaml:2:18: error: control.contact_brake must be true or false, "
-            "got '2'");
+TEST(Sidecar, ControlSwitchesAreBools) {
+  // Each is on by default, reads false, and any other value is an error at the value.
+  struct Switch {
+    std::string key;
+    bool ControlParams::*field;
+    std::string at;  // line:column of the value
+  };
+  for (const Switch& sw : {Switch{"shore_back_off", &ControlParams::shore_back_off, "2:19"},
+                           Switch{"contact_brake", &ControlParams::contact_brake, "2:18"}}) {
+    BoatModel m;
+    EXPECT_TRUE(m.control.*sw.field) << sw.key;
+    EXPECT_EQ(errors("control:\n  " + sw.key + ": false\n", &m), "ok");
+    EXPECT_FALSE(m.control.*sw.field) << sw.key;
+    EXPECT_EQ(errors("control:\n  " + sw.key + ": sometimes\n"),
+              "models/boat/boat.yaml:" + sw.at + ": error: control." + sw.key +
+                  " must be true or false, got 'sometimes'");
+  }
 }
 
 TEST(Sidecar, TimesRatesAndChoicesAreChecked) {

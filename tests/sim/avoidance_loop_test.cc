@@ -82,6 +82,19 @@ RunOutcome run_until(Simulation& sim, SimEventKind until, double limit_s = 120.0
   return o;
 }
 
+// Alpha follows a straight path from (-40, 0) to (40, 0) past bravo, which holds station at the
+// origin (3 m radius), in `s`'s water; run until alpha's path is completed (or 120 s).
+RunOutcome pass_holding_boat(world::ScenarioSpec s, double* end_s) {
+  s.boats[0].position_m = {-40.0, 0.0};
+  s.boats[1].position_m = {0.0, 0.0};
+  Simulation sim(s, default_models(s));
+  sim.follow_path(0, {{40.0, 0.0}}, 1.5, 2.0);
+  sim.station_keep(1, {0.0, 0.0}, 3.0);
+  const RunOutcome o = run_until(sim, SimEventKind::kPathCompleted);
+  *end_s = sim.time_s();
+  return o;
+}
+
 class Avoidance : public ::testing::TestWithParam<Fidelity> {};
 
 TEST_P(Avoidance, HeadOnBoatsPassWithoutContact) {
@@ -110,15 +123,10 @@ TEST_P(Avoidance, ABoatHoldingStationIsPassed) {
   // Bravo holds station on alpha's track: alpha (the only avoider) goes round it, on a course laid
   // beside it from afar, so that it stays outside the two avoidance circles (1.56 m each; steering
   // round at the last moment, as the velocity avoidance alone does, it came within 2.9 m).
-  world::ScenarioSpec s = open_scenario(2, GetParam(), 400.0);
-  s.boats[0].position_m = {-40.0, 0.0};
-  s.boats[1].position_m = {0.0, 0.0};
-  Simulation sim(s, default_models(s));
-  sim.follow_path(0, {{40.0, 0.0}}, 1.5, 2.0);
-  sim.station_keep(1, {0.0, 0.0}, 3.0);
-  const RunOutcome o = run_until(sim, SimEventKind::kPathCompleted);
+  double end_s = 0.0;
+  const RunOutcome o = pass_holding_boat(open_scenario(2, GetParam(), 400.0), &end_s);
   EXPECT_EQ(o.boat_contacts, 0);
-  EXPECT_TRUE(o.done) << "still going at " << sim.time_s() << " s";
+  EXPECT_TRUE(o.done) << "still going at " << end_s << " s";
   std::printf("a boat holding station on the track: passed %.2f m from it\n", o.closest_m);
   EXPECT_GT(o.closest_m, 2.0 * (0.56 + 1.0));
 }
@@ -128,13 +136,9 @@ TEST_P(Avoidance, ABoatHoldingStationBesideAShoreIsPassedOnItsOpenSide) {
   // passing rule's side) would take alpha onto it, so it passes on the left.
   world::ScenarioSpec s = open_scenario(2, GetParam(), 400.0);
   s.world.water.points = {{-200.0, -3.5}, {200.0, -3.5}, {200.0, 200.0}, {-200.0, 200.0}};
-  s.boats[0].position_m = {-40.0, 0.0};
-  s.boats[1].position_m = {0.0, 0.0};
-  Simulation sim(s, default_models(s));
-  sim.follow_path(0, {{40.0, 0.0}}, 1.5, 2.0);
-  sim.station_keep(1, {0.0, 0.0}, 3.0);
-  const RunOutcome o = run_until(sim, SimEventKind::kPathCompleted);
-  EXPECT_TRUE(o.done) << "still going at " << sim.time_s() << " s";
+  double end_s = 0.0;
+  const RunOutcome o = pass_holding_boat(s, &end_s);
+  EXPECT_TRUE(o.done) << "still going at " << end_s << " s";
   EXPECT_EQ(o.boat_contacts, 0);
   EXPECT_EQ(o.shore_contacts, 0);
   EXPECT_GT(o.closest_m, 2.0 * 0.56);
